@@ -1,0 +1,112 @@
+"""The fwuav command line: one subcommand per user task.
+
+Run through ``./fwuav``, which prepares the venv and the colcon workspace first. This module imports
+only the standard library at the top, so that ``--help`` and usage errors work before any set-up;
+each subcommand imports what it needs when it runs.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+HELP_PRINTED = 100  # exit status of --parse-only when help was shown (see ./fwuav)
+
+
+def cmd_build(args: argparse.Namespace) -> int:
+    """The launcher already rebuilt the workspace (forced for this command)."""
+    print(f"workspace built: {ROOT / 'fwuav_ws' / 'install'}")
+    return 0
+
+
+def cmd_test(args: argparse.Namespace) -> int:
+    """Run every unit test of the packages and the headless integration tests with pytest."""
+    paths = sorted(str(p) for p in (ROOT / "fwuav_ws" / "src").glob("*/test")) + [str(ROOT / "tests")]
+    cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", *paths, *args.pytest_args]
+    print("running: " + " ".join(cmd[2:]), flush=True)
+    return subprocess.call(cmd, cwd=ROOT)
+
+
+def cmd_shell(args: argparse.Namespace) -> int:
+    """Replace this process by an interactive shell with the venv and the workspace sourced."""
+    import tempfile
+
+    venv_bin = Path(sys.executable).parent
+    # ~/.bashrc may put other Pythons (pyenv shims) first on PATH: put the venv back in front after it.
+    rc = tempfile.NamedTemporaryFile("w", prefix="fwuav-shell-", suffix=".rc", delete=False)
+    rc.write('[ -f ~/.bashrc ] && . ~/.bashrc\n'
+             f'export PATH="{venv_bin}:$PATH"\n'
+             'PS1="(fwuav) $PS1"\n')
+    rc.close()
+    print("fwuav shell: venv and fwuav_ws sourced; DDS discovery range "
+          f"{os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE')}. 'exit' to leave.")
+    os.execvp("bash", ["bash", "--rcfile", rc.name, "-i"])
+    return 0  # not reached
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="fwuav",
+        description="Simulate and control a Monarch-like flapping-wing UAV (ROS 2).",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    p = sub.add_parser("build", help="(re)build the colcon workspace fwuav_ws")
+    p.set_defaults(func=cmd_build)
+
+    p = sub.add_parser("test", help="run all unit and headless integration tests (pytest)",
+                       description="Extra arguments (e.g. -k EXPR, -x) are passed on to pytest.")
+    p.set_defaults(func=cmd_test)
+
+    p = sub.add_parser("shell", help="an interactive shell with the workspace sourced")
+    p.set_defaults(func=cmd_shell)
+
+    from_modules = [_simulate_parser, _bench_parser]
+    for add in from_modules:
+        add(sub)
+    return parser
+
+
+def _simulate_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("simulate", help="offline simulation of a scenario file to .npz (and CSV)")
+    p.add_argument("scenario", help="scenario YAML file, or the name of a shipped scenario")
+    p.add_argument("-o", "--output", required=True, help="output .npz file")
+    p.add_argument("--csv", metavar="DIR", help="also write one CSV file per quantity into DIR")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.simulate_cli", a))
+
+
+def _bench_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmark the flight model (wall time per flapping period)")
+    p.add_argument("--repeats", type=int, default=7, help="timed repetitions per case (median reported)")
+    p.add_argument("--batch", type=int, default=128, help="batch size of the batched case")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.bench", a))
+
+
+def _run(module: str, args: argparse.Namespace) -> int:
+    import importlib
+
+    return int(importlib.import_module(module).main(args) or 0)
+
+
+def main(argv: list[str]) -> int:
+    parse_only = bool(argv) and argv[0] == "--parse-only"
+    if parse_only:
+        argv = argv[1:]
+    parser = build_parser()
+    try:
+        args, extra = parser.parse_known_args(argv)
+        if extra and getattr(args, "command", None) != "test":
+            parser.error("unrecognized arguments: " + " ".join(extra))
+        args.pytest_args = extra
+    except SystemExit as exc:  # argparse: 0 after --help, 2 on a usage error
+        return HELP_PRINTED if (parse_only and exc.code == 0) else int(exc.code or 0)
+    if parse_only:
+        return 0
+    return int(args.func(args) or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

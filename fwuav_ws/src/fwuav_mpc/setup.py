@@ -1,0 +1,21 @@
+from setuptools import find_packages, setup
+
+package_name = "fwuav_mpc"
+
+setup(
+    name=package_name,
+    version="0.1.0",
+    packages=find_packages(exclude=["test"]),
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
+        ("share/" + package_name, ["package.xml"]),
+    ],
+    install_requires=["setuptools"],
+    zip_safe=False,
+    maintainer="fwuav developers",
+    maintainer_email="fwuav@example.com",
+    description="Model-predictive controller of the fwuav flapping-wing UAV.",
+    license="BSD-3-Clause",
+    tests_require=["pytest"],
+    entry_points={"console_scripts": []},
+)

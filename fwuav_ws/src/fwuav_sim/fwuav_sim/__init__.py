@@ -1,0 +1,1 @@
+"""fwuav_sim: flight model and simulator of the flapping-wing UAV (the model imports no ROS)."""
