@@ -1,0 +1,78 @@
+"""SO(3) helpers, batched over leading axes (model.md section 1)."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def hat(v: np.ndarray) -> np.ndarray:
+    """Skew matrix: ``hat(v) @ w == cross(v, w)``. v (..., 3) -> (..., 3, 3)."""
+    out = np.zeros(v.shape + (3,), dtype=v.dtype)
+    out[..., 0, 1] = -v[..., 2]
+    out[..., 0, 2] = v[..., 1]
+    out[..., 1, 0] = v[..., 2]
+    out[..., 1, 2] = -v[..., 0]
+    out[..., 2, 0] = -v[..., 1]
+    out[..., 2, 1] = v[..., 0]
+    return out
+
+
+def vee(A: np.ndarray) -> np.ndarray:
+    """Inverse of :func:`hat` on the skew part. A (..., 3, 3) -> (..., 3)."""
+    return 0.5 * np.stack(
+        [A[..., 2, 1] - A[..., 1, 2], A[..., 0, 2] - A[..., 2, 0], A[..., 1, 0] - A[..., 0, 1]], axis=-1
+    )
+
+
+def expm_so3(v: np.ndarray) -> np.ndarray:
+    """Rotation by |v| about v (Rodrigues). v (..., 3) -> (..., 3, 3).
+
+    Uses the series of sin(a)/a and (1 - cos(a))/a^2 near a = 0, so it is exact to round-off there.
+    """
+    a2 = np.einsum("...i,...i->...", v, v)
+    a = np.sqrt(a2)
+    small = a2 < 1e-8
+    safe_a = np.where(small, 1.0, a)
+    s = np.where(small, 1.0 - a2 / 6.0 + a2 * a2 / 120.0, np.sin(safe_a) / safe_a)
+    c = np.where(small, 0.5 - a2 / 24.0 + a2 * a2 / 720.0, (1.0 - np.cos(safe_a)) / (safe_a * safe_a))
+    K = hat(v)
+    return np.eye(3) + s[..., None, None] * K + c[..., None, None] * (K @ K)
+
+
+def axis_rotation(axis: int, angle: np.ndarray) -> np.ndarray:
+    """exp(angle * hat(e_axis)) for a coordinate axis (0, 1, 2). angle (...) -> (..., 3, 3)."""
+    c, s = np.cos(angle), np.sin(angle)
+    out = np.zeros(np.shape(angle) + (3, 3))
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    out[..., axis, axis] = 1.0
+    out[..., i, i] = c
+    out[..., j, j] = c
+    out[..., i, j] = -s
+    out[..., j, i] = s
+    return out
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product over the last axis (faster than np.cross for small arrays)."""
+    return np.stack(
+        [
+            a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1],
+            a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
+            a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0],
+        ],
+        axis=-1,
+    )
+
+
+def project_to_so3(M: np.ndarray) -> np.ndarray:
+    """Nearest rotation (Frobenius norm) to M via SVD. M (..., 3, 3)."""
+    U, _, Vt = np.linalg.svd(M)
+    d = np.sign(np.linalg.det(U @ Vt))
+    D = np.ones(M.shape[:-1])
+    D[..., 2] = d
+    return (U * D[..., None, :]) @ Vt
+
+
+def rotation_error(R: np.ndarray) -> np.ndarray:
+    """||R^T R - I|| (Frobenius) per matrix. R (..., 3, 3) -> (...)."""
+    E = np.swapaxes(R, -1, -2) @ R - np.eye(3)
+    return np.sqrt(np.einsum("...ij,...ij->...", E, E))

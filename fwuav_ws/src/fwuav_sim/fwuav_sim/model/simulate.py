@@ -1,0 +1,214 @@
+"""Rollouts of the reduced dynamics with the Crouch-Grossman integrator, batched (model.md §5-6)."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import numpy as np
+
+from .aerodynamics import AeroConfig, SpanQuadrature, span_quadrature
+from .dynamics import hover_energy, joint_powers, reduced_dynamics
+from .integrator import CG4, ButcherTableau, step
+from .kinematics import DeltaSchedule, FlappingKinematics, joint_motion
+from .params import MonarchParams, ParameterError, load_monarch
+
+
+class BodyState(NamedTuple):
+    """State of the reduced dynamics: x (B,3) [m, inertial], R (B,3,3) body-to-inertial,
+    x_dot (B,3) [m/s, inertial], Omega (B,3) [rad/s, body]."""
+
+    x: np.ndarray
+    R: np.ndarray
+    x_dot: np.ndarray
+    Omega: np.ndarray
+
+    @property
+    def batch(self) -> int:
+        return self.x.shape[0]
+
+    def to_vector(self) -> np.ndarray:
+        """The 18-vector of model.md §1: x, R column-major, x_dot, Omega. (B, 18)."""
+        B = self.batch
+        return np.concatenate([self.x, np.swapaxes(self.R, -1, -2).reshape(B, 9), self.x_dot, self.Omega], 1)
+
+    @staticmethod
+    def from_vector(v: np.ndarray) -> "BodyState":
+        v = np.atleast_2d(v)
+        return BodyState(v[:, 0:3], np.swapaxes(v[:, 3:12].reshape(-1, 3, 3), -1, -2),
+                         v[:, 12:15], v[:, 15:18])
+
+    def index(self, i) -> "BodyState":
+        """Batch selection (keeps the batch axis for an integer)."""
+        sel = [i] if np.isscalar(i) else i
+        return BodyState(*(a[sel] for a in self))
+
+
+def _pack(s: BodyState) -> tuple[np.ndarray, np.ndarray]:
+    return np.concatenate([s.x, s.x_dot, s.Omega], axis=1), s.R[:, None]
+
+
+def _unpack(y: np.ndarray, Rs: np.ndarray) -> BodyState:
+    return BodyState(y[:, 0:3], Rs[:, 0], y[:, 3:6], y[:, 6:9])
+
+
+@dataclass(frozen=True)
+class FlightModel:
+    """Everything constant during a simulation: parameters, aerodynamic variant, quadrature."""
+
+    params: MonarchParams = field(default_factory=load_monarch)
+    aero: AeroConfig = field(default_factory=AeroConfig)
+    tableau: ButcherTableau = CG4
+    quad: SpanQuadrature = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "quad", span_quadrature(self.params, self.aero))
+
+
+def make_model(variant: str = "paper", n_stations: int | None = None, aero_enabled: bool = True,
+               params: MonarchParams | None = None) -> FlightModel:
+    """A FlightModel with the Monarch parameters; n_stations defaults to 50 for both variants."""
+    aero = AeroConfig(variant=variant, n_stations=n_stations or 50, enabled=aero_enabled)
+    return FlightModel(params=params or load_monarch(), aero=aero)
+
+
+def accelerations(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, state: BodyState,
+                  delta: DeltaSchedule | None = None, with_torques: bool = False):
+    """Reduced dynamics at (t, state): returns (Reduced, JointMotion)."""
+    joints = joint_motion(kin, t, delta)
+    red = reduced_dynamics(model.params, model.aero, model.quad, state.R, state.x_dot, state.Omega,
+                           joints, with_torques=with_torques)
+    return red, joints
+
+
+def body_step(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, state: BodyState,
+              h: np.ndarray, delta: DeltaSchedule | None = None) -> BodyState:
+    """One integrator step of the reduced dynamics. t, h (B,) [s]."""
+
+    def fun(t_s, y, Rs):
+        s = _unpack(y, Rs)
+        red, _ = accelerations(model, kin, t_s, s, delta)
+        return np.concatenate([s.x_dot, red.x_ddot, red.Omega_dot], axis=1), s.Omega[:, None]
+
+    y, Rs = _pack(state)
+    y, Rs = step(fun, t, y, Rs, h, model.tableau)
+    return _unpack(y, Rs)
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Limits beyond which a simulation counts as diverged: speed [m/s], body rate [rad/s]."""
+
+    max_speed: float = 20.0
+    max_rate: float = 500.0
+
+    def __post_init__(self) -> None:
+        for name in ("max_speed", "max_rate"):
+            v = getattr(self, name)
+            if not (np.isfinite(v) and v > 0):
+                raise ParameterError(f"{name}: must be a finite number > 0, got {v!r}")
+
+    def violation(self, s: BodyState) -> list[str | None]:
+        """Per trajectory: None if inside, else what left the envelope."""
+        out: list[str | None] = []
+        speed = np.linalg.norm(s.x_dot, axis=1)
+        rate = np.linalg.norm(s.Omega, axis=1)
+        for b in range(s.batch):
+            finite = all(np.all(np.isfinite(a[b])) for a in s)
+            if not finite:
+                bad = [n for n, a in zip(BodyState._fields, s) if not np.all(np.isfinite(a[b]))]
+                out.append(f"non-finite {', '.join(bad)}")
+            elif speed[b] > self.max_speed:
+                out.append(f"|x_dot| = {speed[b]:.4g} m/s exceeds max_speed {self.max_speed:g} m/s")
+            elif rate[b] > self.max_rate:
+                out.append(f"|Omega| = {rate[b]:.4g} rad/s exceeds max_rate {self.max_rate:g} rad/s")
+            else:
+                out.append(None)
+        return out
+
+
+@dataclass
+class Trajectory:
+    """Samples at every substep boundary, N = n_steps + 1 rows per trajectory, batch axis first.
+
+    t (B,N) [s]; x, x_dot, Omega (B,N,3); R (B,N,3,3). With diagnostics also: E (B,N) [J];
+    tau (B,N,9) = tau_R, tau_L, tau_A [N m, body]; power (B,N,3) [W]; F_R, F_L [N], M_R, M_L [N m]
+    (B,N,3) in the wing frames; euler_R, euler_L (B,N,3) = (phi, theta, psi) [rad]; theta_A (B,N).
+    ``n_valid`` (B,): rows before divergence; ``status`` (B,): None or the divergence message.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    R: np.ndarray
+    x_dot: np.ndarray
+    Omega: np.ndarray
+    n_valid: np.ndarray
+    status: list
+    diagnostics: dict = field(default_factory=dict)
+
+    def state_at(self, k: int) -> BodyState:
+        return BodyState(self.x[:, k], self.R[:, k], self.x_dot[:, k], self.Omega[:, k])
+
+
+def _diagnostics_row(model: FlightModel, kin, t, state: BodyState, delta) -> dict[str, np.ndarray]:
+    red, joints = accelerations(model, kin, t, state, delta, with_torques=True)
+    B = state.batch
+    return {
+        "E": hover_energy(model.params, state.x, state.x_dot),
+        "tau": red.tau.reshape(B, 9),
+        "power": joint_powers(joints, red.tau),
+        "F_R": red.loads.F[:, 0], "F_L": red.loads.F[:, 1],
+        "M_R": red.loads.M[:, 0], "M_L": red.loads.M[:, 1],
+        "euler_R": np.stack([joints.right.phi.value, joints.right.theta.value, joints.right.psi.value], 1)
+        * np.ones((B, 1)),
+        "euler_L": np.stack([joints.left.phi.value, joints.left.theta.value, joints.left.psi.value], 1)
+        * np.ones((B, 1)),
+        "theta_A": joints.theta_A.value * np.ones(B),
+    }
+
+
+def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_periods: float,
+             substeps_per_period: int = 100, delta: DeltaSchedule | None = None, t0_s: float = 0.0,
+             envelope: Envelope | None = None, diagnostics: bool = False) -> Trajectory:
+    """Integrate B trajectories for n_periods flapping periods at fixed steps h = T / substeps.
+
+    A trajectory that leaves the envelope (or becomes non-finite) is stopped: its rows from the
+    offending one on are NaN, n_valid counts the rows before it and status says what and when.
+    The loop ends early once every trajectory has stopped.
+    """
+    if int(substeps_per_period) != substeps_per_period or substeps_per_period < 1:
+        raise ParameterError(f"substeps_per_period: must be an integer >= 1, got {substeps_per_period!r}")
+    n_steps = int(round(n_periods * substeps_per_period))
+    if n_steps < 1:
+        raise ParameterError(f"n_periods: must give at least one step, got {n_periods!r}")
+    envelope = envelope or Envelope()
+    B = state0.batch
+    h = np.broadcast_to(np.asarray(kin.T, dtype=float) / substeps_per_period, (B,)).copy()
+    t0 = np.broadcast_to(np.asarray(t0_s, dtype=float), (B,)).copy()
+    N = n_steps + 1
+    out = {name: np.full((B, N) + a.shape[1:], np.nan) for name, a in zip(BodyState._fields, state0)}
+    diag: dict[str, np.ndarray] = {}
+    n_valid = np.zeros(B, dtype=int)
+    status: list = [None] * B
+    alive = np.ones(B, dtype=bool)
+    state = state0
+    for k in range(N):
+        t = t0 + k * h
+        bad = envelope.violation(state)
+        for b in np.flatnonzero(alive):
+            if bad[b] is not None:
+                status[b] = f"diverged at t = {t[b]:.6g} s (step {k}): {bad[b]}"
+                alive[b] = False
+        if not alive.any():
+            break
+        for name, a in zip(BodyState._fields, state):
+            out[name][alive, k] = a[alive]
+        n_valid[alive] = k + 1
+        if diagnostics:
+            row = _diagnostics_row(model, kin, t, state, delta)
+            for name, a in row.items():
+                diag.setdefault(name, np.full((B, N) + a.shape[1:], np.nan))[alive, k] = a[alive]
+        if k < N - 1:
+            with np.errstate(all="ignore"):
+                state = body_step(model, kin, t, state, h, delta)
+    t_all = t0[:, None] + np.arange(N)[None, :] * h[:, None]
+    return Trajectory(t=t_all, n_valid=n_valid, status=status, diagnostics=diag, **out)
