@@ -212,3 +212,34 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
                 state = body_step(model, kin, t, state, h, delta)
     t_all = t0[:, None] + np.arange(N)[None, :] * h[:, None]
     return Trajectory(t=t_all, n_valid=n_valid, status=status, diagnostics=diag, **out)
+
+
+# --------------------------------------------------------------------------------------------------
+# The full 15-DOF articulated system (paper eq. EL), for checks of the reduced equations
+
+
+class FullState(NamedTuple):
+    """Configuration g = (x, R, Q_R, Q_L, Q_A) and velocity xi (B,15) of the full system."""
+
+    x: np.ndarray
+    R: np.ndarray
+    Q: np.ndarray
+    xi: np.ndarray
+
+
+def full_step(model: FlightModel, t: np.ndarray, state: FullState, h: np.ndarray, force_fn) -> FullState:
+    """One Crouch-Grossman step of the full system; ``force_fn(t, state) -> f (B,15)`` gives the
+    total generalized force (aerodynamic + gravity + joint torques, as wanted)."""
+    from .dynamics import Config, full_accelerations
+
+    B = state.x.shape[0]
+
+    def fun(t_s, y, Rs):
+        s = FullState(y[:, 0:3], Rs[:, 0], Rs[:, 1:4], y[:, 3:18])
+        xi_dot = full_accelerations(model.params, Config(s.x, s.R, s.Q), s.xi, force_fn(t_s, s))
+        return np.concatenate([s.xi[:, 0:3], xi_dot], axis=1), s.xi[:, 3:15].reshape(B, 4, 3)
+
+    y = np.concatenate([state.x, state.xi], axis=1)
+    Rs = np.concatenate([state.R[:, None], state.Q], axis=1)
+    y, Rs = step(fun, t, y, Rs, h, model.tableau)
+    return FullState(y[:, 0:3], Rs[:, 0], Rs[:, 1:4], y[:, 3:18])

@@ -1,0 +1,199 @@
+"""Scenario files: a YAML description of one offline simulation, validated before any work.
+
+Layout (every key is checked; unknown keys are refused)::
+
+    model:        {variant: paper|consistent, n_stations: 50}            # optional
+    kinematics:   {f, beta, right: {phi_m, phi_K, phi_0, theta_m, theta_C, theta_0, theta_a,
+                   psi_m, psi_a, psi_0, psi_N}, left: {...} (defaults to right),
+                   abdomen: {theta_A_m, theta_A_0, theta_A_a}}
+    initial_state: {x: [3], R: {theta_B: float} | {matrix: [[3]x3] (rows), project_to_so3: bool},
+                    x_dot: [3], Omega: [3]}
+    simulation:   {periods, substeps_per_period: 100, envelope: {max_speed, max_rate}}
+    delta:        {n_s: 10, periods: [6 x (n_s+1) knot values per period]}   # optional (§8)
+"""
+from __future__ import annotations
+
+from dataclasses import MISSING, dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from .model.aerodynamics import AeroConfig
+from .model.kinematics import AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
+from .model.lie import axis_rotation, project_to_so3, rotation_error
+from .model.params import ParameterError
+from .model.simulate import BodyState, Envelope, FlightModel, make_model
+
+SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+ROTATION_TOL = 1e-6  #: ||R^T R - I|| accepted without projection
+
+
+class ScenarioError(ValueError):
+    """A scenario is invalid; the message starts with the offending key."""
+
+
+@dataclass(frozen=True)
+class Scenario:
+    model: FlightModel
+    kinematics: FlappingKinematics
+    state0: BodyState
+    periods: float
+    substeps_per_period: int
+    envelope: Envelope
+    delta: DeltaSchedule | None
+    text: str
+
+
+def _mapping(value: Any, path: str, required: set[str], optional: set[str] = frozenset()) -> dict:
+    if not isinstance(value, dict):
+        raise ScenarioError(f"{path}: expected a mapping, got {type(value).__name__}")
+    unknown = set(value) - required - set(optional)
+    if unknown:
+        raise ScenarioError(f"{path}.{sorted(unknown)[0]}: unknown key (allowed: "
+                            f"{', '.join(sorted(required | set(optional)))})")
+    missing = required - set(value)
+    if missing:
+        raise ScenarioError(f"{path}.{sorted(missing)[0]}: missing key")
+    return value
+
+
+def _number(value: Any, path: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ScenarioError(f"{path}: expected a number, got {value!r}")
+    if not np.isfinite(value):
+        raise ScenarioError(f"{path}: must be finite, got {value!r}")
+    return float(value)
+
+
+def _vector(value: Any, path: str, shape: tuple[int, ...]) -> np.ndarray:
+    try:
+        arr = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ScenarioError(f"{path}: expected numbers of shape {shape}, got {value!r}") from None
+    if arr.shape != shape:
+        raise ScenarioError(f"{path}: expected shape {shape}, got {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        raise ScenarioError(f"{path}: every value must be finite")
+    return arr
+
+
+def _dataclass(cls, value: Any, path: str):
+    """A validated dataclass from a mapping of numbers; errors carry the key path."""
+    names = {f.name for f in fields(cls)}
+    optional = {f.name for f in fields(cls) if f.default is not MISSING}
+    data = _mapping(value, path, names - optional, optional)
+    kwargs = {k: _number(v, f"{path}.{k}") for k, v in data.items()}
+    try:
+        return cls(**kwargs)
+    except ParameterError as exc:
+        raise ScenarioError(f"{path}.{exc}") from None
+
+
+def _rotation(value: Any, path: str) -> np.ndarray:
+    if isinstance(value, dict) and "theta_B" in value:
+        _mapping(value, path, {"theta_B"})
+        return axis_rotation(1, _number(value["theta_B"], f"{path}.theta_B"))  # R = exp(theta_B e2^)
+    data = _mapping(value, path, {"matrix"}, {"project_to_so3"})
+    R = _vector(data["matrix"], f"{path}.matrix", (3, 3))
+    project = data.get("project_to_so3", False)
+    if not isinstance(project, bool):
+        raise ScenarioError(f"{path}.project_to_so3: expected true or false, got {project!r}")
+    if project:
+        return project_to_so3(R)
+    err = float(rotation_error(R))
+    if err > ROTATION_TOL or np.linalg.det(R) <= 0:
+        raise ScenarioError(f"{path}.matrix: not a rotation (||R^T R - I|| = {err:.2e} > {ROTATION_TOL:g}); "
+                            "set project_to_so3: true to project it onto SO(3)")
+    return R
+
+
+def _delta(value: Any, path: str, T: float, n_periods: float) -> DeltaSchedule:
+    data = _mapping(value, path, {"periods"}, {"n_s"})
+    n_s = data.get("n_s", 10)
+    if isinstance(n_s, bool) or not isinstance(n_s, int) or n_s < 1:
+        raise ScenarioError(f"{path}.n_s: expected an integer >= 1, got {n_s!r}")
+    if not isinstance(data["periods"], list) or not data["periods"]:
+        raise ScenarioError(f"{path}.periods: expected a non-empty list of 6 x (n_s+1) knot arrays")
+    blocks = []
+    for p, block in enumerate(data["periods"]):
+        knots = _vector(block, f"{path}.periods[{p}]", (6, n_s + 1))
+        if np.any(knots[:, [0, -1]] != 0.0):
+            raise ScenarioError(f"{path}.periods[{p}]: Delta must be 0 at both period boundaries (model.md §8)")
+        blocks.append(knots[:, :-1])
+    knots = np.concatenate(blocks + [np.zeros((6, 1))], axis=1)[None]
+    return DeltaSchedule(knots=knots, t0_s=0.0, dt_s=T / n_s)
+
+
+def parse_scenario(text: str, source: str = "scenario") -> Scenario:
+    """Validate a scenario document; raises ScenarioError naming the key on any problem."""
+    try:
+        doc = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f"{source}: not valid YAML: {exc}") from None
+    doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta"})
+
+    m = _mapping(doc.get("model", {}), "model", set(), {"variant", "n_stations"})
+    try:
+        model = make_model(variant=m.get("variant", "paper"), n_stations=m.get("n_stations"))
+    except ParameterError as exc:
+        raise ScenarioError(f"model.{exc}") from None
+
+    k = _mapping(doc["kinematics"], "kinematics", {"f", "beta", "right", "abdomen"}, {"left"})
+    right = _dataclass(WingStroke, k["right"], "kinematics.right")
+    left = _dataclass(WingStroke, k["left"], "kinematics.left") if "left" in k else right
+    abdomen = _dataclass(AbdomenStroke, k["abdomen"], "kinematics.abdomen")
+    try:
+        kin = FlappingKinematics(f=_number(k["f"], "kinematics.f"), beta=_number(k["beta"], "kinematics.beta"),
+                                 right=right, left=left, abdomen=abdomen)
+    except ParameterError as exc:
+        raise ScenarioError(f"kinematics.{exc}") from None
+
+    s = _mapping(doc["initial_state"], "initial_state", {"x", "R", "x_dot", "Omega"})
+    state0 = BodyState(
+        _vector(s["x"], "initial_state.x", (3,))[None],
+        _rotation(s["R"], "initial_state.R")[None],
+        _vector(s["x_dot"], "initial_state.x_dot", (3,))[None],
+        _vector(s["Omega"], "initial_state.Omega", (3,))[None],
+    )
+
+    sim = _mapping(doc["simulation"], "simulation", {"periods"}, {"substeps_per_period", "envelope"})
+    periods = _number(sim["periods"], "simulation.periods")
+    if periods <= 0:
+        raise ScenarioError(f"simulation.periods: must be > 0, got {periods!r}")
+    substeps = sim.get("substeps_per_period", 100)
+    if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
+        raise ScenarioError(f"simulation.substeps_per_period: expected an integer >= 1, got {substeps!r}")
+    envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
+    delta = _delta(doc["delta"], "delta", 1.0 / kin.f, periods) if "delta" in doc else None
+    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text)
+
+
+def resolve(name_or_path: str) -> Path:
+    """A scenario file path, or the name of one shipped in the package's scenarios/."""
+    p = Path(name_or_path)
+    if p.exists():
+        return p
+    for candidate in (SCENARIO_DIR / name_or_path, SCENARIO_DIR / f"{name_or_path}.yaml",
+                      *installed_scenario_dirs(name_or_path)):
+        if candidate.exists():
+            return candidate
+    raise ScenarioError(f"{name_or_path}: no such file or shipped scenario")
+
+
+def installed_scenario_dirs(name: str) -> list[Path]:
+    try:
+        from ament_index_python.packages import get_package_share_directory
+    except ImportError:
+        return []
+    try:
+        share = Path(get_package_share_directory("fwuav_sim")) / "scenarios"
+    except Exception:  # package not installed: only the source tree
+        return []
+    return [share / name, share / f"{name}.yaml"]
+
+
+def load_scenario(name_or_path: str) -> Scenario:
+    path = resolve(name_or_path)
+    return parse_scenario(path.read_text(), source=path.name)
