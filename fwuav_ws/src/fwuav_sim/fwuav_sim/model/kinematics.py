@@ -81,6 +81,19 @@ class FlappingKinematics:
         """Flapping period [s]."""
         return 1.0 / np.asarray(self.f, dtype=float)
 
+    def repeat(self, batch: int, times: int) -> "FlappingKinematics":
+        """Each of the ``batch`` trajectories' parameters repeated ``times`` times, (batch*times,):
+        for evaluating many instants of every trajectory in one call."""
+
+        def rep(v):
+            return np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (batch,)), times)
+
+        def rep_dc(obj):
+            return type(obj)(**{f.name: rep(getattr(obj, f.name)) for f in fields(obj)})
+
+        return FlappingKinematics(f=rep(self.f), beta=rep(self.beta), right=rep_dc(self.right),
+                                  left=rep_dc(self.left), abdomen=rep_dc(self.abdomen))
+
     @staticmethod
     def stack(items: list["FlappingKinematics"]) -> "FlappingKinematics":
         """One batched kinematics whose fields are arrays (B,), from B single ones."""
@@ -127,6 +140,12 @@ class DeltaSchedule:
             raise ParameterError("Delta knots: every value must be finite")
         _check("Delta dt_s", self.dt_s, lambda a: a > 0.0)
         object.__setattr__(self, "knots", k)
+
+    def repeat(self, times: int) -> "DeltaSchedule":
+        """Each trajectory's schedule repeated ``times`` times (see FlappingKinematics.repeat)."""
+        B = self.knots.shape[0]
+        rep = lambda v: np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (B,)), times)  # noqa: E731
+        return DeltaSchedule(np.repeat(self.knots, times, axis=0), rep(self.t0_s), rep(self.dt_s))
 
     def at(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Delta(t) and dDelta/dt, each (B, 6). Within an interval the rate is its slope; at a knot

@@ -149,69 +149,156 @@ class Trajectory:
         return BodyState(self.x[:, k], self.R[:, k], self.x_dot[:, k], self.Omega[:, k])
 
 
-def _diagnostics_row(model: FlightModel, kin, t, state: BodyState, delta) -> dict[str, np.ndarray]:
+def diagnostics_at(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, state: BodyState,
+                   delta: DeltaSchedule | None = None) -> dict[str, np.ndarray]:
+    """Energy, joint torques and powers, wing loads and angles at (t, state), each (B, ...)."""
     red, joints = accelerations(model, kin, t, state, delta, with_torques=True)
     B = state.batch
+    euler = lambda a: np.stack([a.phi.value, a.theta.value, a.psi.value], 1) * np.ones((B, 1))  # noqa: E731
     return {
         "E": hover_energy(model.params, state.x, state.x_dot),
         "tau": red.tau.reshape(B, 9),
         "power": joint_powers(joints, red.tau),
         "F_R": red.loads.F[:, 0], "F_L": red.loads.F[:, 1],
         "M_R": red.loads.M[:, 0], "M_L": red.loads.M[:, 1],
-        "euler_R": np.stack([joints.right.phi.value, joints.right.theta.value, joints.right.psi.value], 1)
-        * np.ones((B, 1)),
-        "euler_L": np.stack([joints.left.phi.value, joints.left.theta.value, joints.left.psi.value], 1)
-        * np.ones((B, 1)),
+        "euler_R": euler(joints.right), "euler_L": euler(joints.left),
         "theta_A": joints.theta_A.value * np.ones(B),
     }
 
 
+def _flat(kin: FlappingKinematics, delta: DeltaSchedule | None, B: int, M: int):
+    """Kinematics and Delta repeated for M instants of each of B trajectories."""
+    return kin.repeat(B, M), (delta.repeat(M) if delta is not None else None)
+
+
+def _rollout_numpy(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid):
+    state = state0
+    alive = n_valid > 0
+    for k in range(1, n_steps + 1):
+        with np.errstate(all="ignore"):
+            state = body_step(model, kin, t0 + (k - 1) * h, state, h, delta)
+        alive &= np.array([v is None for v in envelope.violation(state)])
+        if not alive.any():
+            break
+        for name, a in zip(BodyState._fields, state):
+            out[name][alive, k] = a[alive]
+        n_valid[alive] = k + 1
+
+
+def _rollout_numba(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid):
+    from . import fast
+
+    B, s = state0.batch, model.tableau.c.size
+    P, q = model.params, model.quad
+    done = 0
+    chunk = max(1, min(n_steps, 200))  # bounds the precomputed joint motion to ~200 steps
+    while done < n_steps:
+        n = min(chunk, n_steps - done)
+        t_stage = t0[:, None, None] + ((done + np.arange(n))[None, :, None]
+                                       + model.tableau.c[None, None, :]) * h[:, None, None]
+        k_flat, d_flat = _flat(kin, delta, B, n * s)
+        jm = joint_motion(k_flat, t_stage.reshape(-1), d_flat)
+        shape = (B, n, s)
+        start = BodyState(*(out[name][:, done] for name in BodyState._fields))
+        sub = {name: np.full((B, n + 1) + a.shape[2:], np.nan) for name, a in out.items()}
+        sub_valid = np.where(n_valid == done + 1, 1, 0)
+        c = np.ascontiguousarray  # one compiled signature: every array C-contiguous
+        fast.rollout(c(start.x), c(start.R), c(start.x_dot), c(start.Omega), h,
+                     c(jm.Q.reshape(shape + (3, 3, 3))), c(jm.Omega.reshape(shape + (3, 3))),
+                     c(jm.dOmega.reshape(shape + (3, 3))), P.m_B, c(P.m_i), P.m, P.g, P.rho, c(P.J_B),
+                     c(P.J_i), c(P.nu_i), c(P.mu_i),
+                     c(q.r), c(q.cw), model.aero.variant == "paper", model.aero.enabled,
+                     model.tableau.a, model.tableau.b, envelope.max_speed, envelope.max_rate,
+                     sub["x"], sub["R"], sub["x_dot"], sub["Omega"], sub_valid)
+        for name in out:
+            out[name][:, done + 1:done + n + 1] = sub[name][:, 1:]
+        grew = sub_valid > 0
+        n_valid[grew] = done + sub_valid[grew]
+        done += n
+        if not (n_valid == done + 1).any():
+            break
+
+
 def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_periods: float,
              substeps_per_period: int = 100, delta: DeltaSchedule | None = None, t0_s: float = 0.0,
-             envelope: Envelope | None = None, diagnostics: bool = False) -> Trajectory:
+             envelope: Envelope | None = None, diagnostics: bool = False,
+             backend: str = "numba") -> Trajectory:
     """Integrate B trajectories for n_periods flapping periods at fixed steps h = T / substeps.
 
+    backend: 'numba' (compiled hot path, model/fast.py) or 'numpy' (the reference, this package's
+    numpy modules); both give the same trajectories (test_fast.py).
     A trajectory that leaves the envelope (or becomes non-finite) is stopped: its rows from the
     offending one on are NaN, n_valid counts the rows before it and status says what and when.
-    The loop ends early once every trajectory has stopped.
     """
     if int(substeps_per_period) != substeps_per_period or substeps_per_period < 1:
         raise ParameterError(f"substeps_per_period: must be an integer >= 1, got {substeps_per_period!r}")
     n_steps = int(round(n_periods * substeps_per_period))
     if n_steps < 1:
         raise ParameterError(f"n_periods: must give at least one step, got {n_periods!r}")
+    if backend not in ("numba", "numpy"):
+        raise ParameterError(f"backend: must be 'numba' or 'numpy', got {backend!r}")
     envelope = envelope or Envelope()
     B = state0.batch
     h = np.broadcast_to(np.asarray(kin.T, dtype=float) / substeps_per_period, (B,)).copy()
     t0 = np.broadcast_to(np.asarray(t0_s, dtype=float), (B,)).copy()
     N = n_steps + 1
     out = {name: np.full((B, N) + a.shape[1:], np.nan) for name, a in zip(BodyState._fields, state0)}
-    diag: dict[str, np.ndarray] = {}
-    n_valid = np.zeros(B, dtype=int)
-    status: list = [None] * B
-    alive = np.ones(B, dtype=bool)
-    state = state0
-    for k in range(N):
-        t = t0 + k * h
-        bad = envelope.violation(state)
-        for b in np.flatnonzero(alive):
-            if bad[b] is not None:
-                status[b] = f"diverged at t = {t[b]:.6g} s (step {k}): {bad[b]}"
-                alive[b] = False
-        if not alive.any():
-            break
-        for name, a in zip(BodyState._fields, state):
-            out[name][alive, k] = a[alive]
-        n_valid[alive] = k + 1
-        if diagnostics:
-            row = _diagnostics_row(model, kin, t, state, delta)
-            for name, a in row.items():
-                diag.setdefault(name, np.full((B, N) + a.shape[1:], np.nan))[alive, k] = a[alive]
-        if k < N - 1:
-            with np.errstate(all="ignore"):
-                state = body_step(model, kin, t, state, h, delta)
+    ok0 = np.array([v is None for v in envelope.violation(state0)])
+    for name, a in zip(BodyState._fields, state0):
+        out[name][ok0, 0] = a[ok0]
+    n_valid = ok0.astype(int)
+    rollout = _rollout_numba if backend == "numba" else _rollout_numpy
+    rollout(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid)
     t_all = t0[:, None] + np.arange(N)[None, :] * h[:, None]
-    return Trajectory(t=t_all, n_valid=n_valid, status=status, diagnostics=diag, **out)
+    traj = Trajectory(t=t_all, n_valid=n_valid, status=[None] * B, **out)
+    for b in np.flatnonzero(n_valid < N):
+        traj.status[b] = _divergence_message(model, kin, traj, b, h, delta, envelope)
+    if diagnostics:
+        traj.diagnostics = _all_diagnostics(model, kin, traj, delta)
+    return traj
+
+
+def _divergence_message(model, kin, traj: Trajectory, b: int, h, delta, envelope: Envelope) -> str:
+    """What left the envelope, and when: re-takes the offending step with the numpy reference."""
+    k = int(traj.n_valid[b])
+    kb = kin.repeat(traj.t.shape[0], 1)
+    sel = lambda v: np.asarray(v)[[b]] if np.ndim(v) else v  # noqa: E731
+    from dataclasses import fields as dc_fields
+
+    def pick(obj):
+        return type(obj)(**{f.name: sel(getattr(obj, f.name)) for f in dc_fields(obj)})
+
+    kin_b = FlappingKinematics(sel(kb.f), sel(kb.beta), pick(kb.right), pick(kb.left), pick(kb.abdomen))
+    delta_b = None
+    if delta is not None:
+        dr = delta.repeat(1) if delta.knots.shape[0] == traj.t.shape[0] else delta
+        delta_b = DeltaSchedule(dr.knots[[b]], sel(dr.t0_s), sel(dr.dt_s))
+    if k == 0:
+        bad = envelope.violation(BodyState(*(getattr(traj, n)[[b], 0] for n in BodyState._fields)))[0]
+        return f"diverged at t = {traj.t[b, 0]:.6g} s (step 0): {bad}"
+    last = BodyState(*(getattr(traj, n)[[b], k - 1] for n in BodyState._fields))
+    with np.errstate(all="ignore"):
+        nxt = body_step(model, kin_b, traj.t[[b], k - 1], last, h[[b]], delta_b)
+    bad = envelope.violation(nxt)[0] or "left the envelope"
+    return f"diverged at t = {traj.t[b, k]:.6g} s (step {k}): {bad}"
+
+
+def _all_diagnostics(model, kin, traj: Trajectory, delta) -> dict[str, np.ndarray]:
+    """Diagnostics at every valid row of every trajectory, in one batched call."""
+    B, N = traj.t.shape
+    k_flat, d_flat = _flat(kin, delta, B, N)
+    flat = BodyState(traj.x.reshape(B * N, 3), traj.R.reshape(B * N, 3, 3),
+                     traj.x_dot.reshape(B * N, 3), traj.Omega.reshape(B * N, 3))
+    valid = (np.arange(N)[None, :] < traj.n_valid[:, None]).reshape(-1)
+    safe = BodyState(*(np.where(valid.reshape((-1,) + (1,) * (a.ndim - 1)), a,
+                                np.eye(3) if a.ndim == 3 else 0.0) for a in flat))
+    with np.errstate(all="ignore"):
+        rows = diagnostics_at(model, k_flat, traj.t.reshape(-1), safe, d_flat)
+    out = {}
+    for name, a in rows.items():
+        a = np.where(valid.reshape((-1,) + (1,) * (a.ndim - 1)), a, np.nan)
+        out[name] = a.reshape((B, N) + a.shape[1:])
+    return out
 
 
 # --------------------------------------------------------------------------------------------------
