@@ -34,5 +34,7 @@ initial_state:
   x_dot: [-0.241199633, 0.0100137324, -0.078693592]
   Omega: [-0.0436794784, -2.29068775, -0.0486642396]
 simulation:
-  periods: 3
+  # Two periods: the yaw rate passes 20 rad/s at t = 2T (paper §4.4); the body then tumbles and
+  # leaves the default envelope (|Omega| > 500 rad/s) at t = 2.37 T.
+  periods: 2
   substeps_per_period: 100
