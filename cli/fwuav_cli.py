@@ -25,6 +25,8 @@ def cmd_build(args: argparse.Namespace) -> int:
 def cmd_test(args: argparse.Namespace) -> int:
     """Run every unit test of the packages and the headless integration tests with pytest."""
     paths = sorted(str(p) for p in (ROOT / "fwuav_ws" / "src").glob("*/test")) + [str(ROOT / "tests")]
+    if any(Path(a.split("::")[0]).exists() for a in args.pytest_args if not a.startswith("-")):
+        paths = []  # the user named what to run
     cmd = [sys.executable, "-m", "pytest", "-p", "no:cacheprovider", *paths, *args.pytest_args]
     print("running: " + " ".join(cmd[2:]), flush=True)
     return subprocess.call(cmd, cwd=ROOT)
