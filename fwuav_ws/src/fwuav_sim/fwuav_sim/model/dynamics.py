@@ -123,10 +123,11 @@ def ad_star(xi: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 def potential_energy(model: MonarchParams, g: Config) -> np.ndarray:
-    """U = -sum_i m_i g e3 . (x + R mu_i + R Q_i nu_i) (paper proof of Prop. fg), (B,)."""
+    """U = -m g e3 . x - sum_i m_i g e3 . R (mu_i + Q_i nu_i) (paper proof of Prop. fg), (B,).
+    The body's mass centre is the body-frame origin."""
     s = model.mu_i[None] + np.einsum("baij,aj->bai", g.Q, model.nu_i)
-    z_i = g.x[:, None, 2] + np.einsum("bj,baj->ba", g.R[:, 2, :], s)  # e3 . (x + R s_i)
-    return -model.g * (model.m * g.x[:, 2] + (model.m_i[None] * (z_i - g.x[:, None, 2])).sum(1))
+    depth_i = np.einsum("bj,baj->ba", g.R[:, 2, :], s)  # e3 . R s_i
+    return -model.g * (model.m * g.x[:, 2] + depth_i @ model.m_i)
 
 
 def f_g(model: MonarchParams, g: Config) -> np.ndarray:

@@ -81,6 +81,18 @@ class FlappingKinematics:
         """Flapping period [s]."""
         return 1.0 / np.asarray(self.f, dtype=float)
 
+    def take(self, batch: int, index: np.ndarray) -> "FlappingKinematics":
+        """The trajectories ``index`` of a batch of ``batch`` (fields broadcast to (batch,) first)."""
+
+        def sel(v):
+            return np.broadcast_to(np.asarray(v, dtype=float), (batch,))[index]
+
+        def sel_dc(obj):
+            return type(obj)(**{f.name: sel(getattr(obj, f.name)) for f in fields(obj)})
+
+        return FlappingKinematics(f=sel(self.f), beta=sel(self.beta), right=sel_dc(self.right),
+                                  left=sel_dc(self.left), abdomen=sel_dc(self.abdomen))
+
     def repeat(self, batch: int, times: int) -> "FlappingKinematics":
         """Each of the ``batch`` trajectories' parameters repeated ``times`` times, (batch*times,):
         for evaluating many instants of every trajectory in one call."""
@@ -146,6 +158,12 @@ class DeltaSchedule:
         B = self.knots.shape[0]
         rep = lambda v: np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (B,)), times)  # noqa: E731
         return DeltaSchedule(np.repeat(self.knots, times, axis=0), rep(self.t0_s), rep(self.dt_s))
+
+    def take(self, index: np.ndarray) -> "DeltaSchedule":
+        """The schedules of trajectories ``index``."""
+        B = self.knots.shape[0]
+        sel = lambda v: np.broadcast_to(np.asarray(v, dtype=float), (B,))[index]  # noqa: E731
+        return DeltaSchedule(self.knots[index], sel(self.t0_s), sel(self.dt_s))
 
     def at(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Delta(t) and dDelta/dt, each (B, 6). Within an interval the rate is its slope; at a knot

@@ -261,18 +261,9 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
 def _divergence_message(model, kin, traj: Trajectory, b: int, h, delta, envelope: Envelope) -> str:
     """What left the envelope, and when: re-takes the offending step with the numpy reference."""
     k = int(traj.n_valid[b])
-    kb = kin.repeat(traj.t.shape[0], 1)
-    sel = lambda v: np.asarray(v)[[b]] if np.ndim(v) else v  # noqa: E731
-    from dataclasses import fields as dc_fields
-
-    def pick(obj):
-        return type(obj)(**{f.name: sel(getattr(obj, f.name)) for f in dc_fields(obj)})
-
-    kin_b = FlappingKinematics(sel(kb.f), sel(kb.beta), pick(kb.right), pick(kb.left), pick(kb.abdomen))
-    delta_b = None
-    if delta is not None:
-        dr = delta.repeat(1) if delta.knots.shape[0] == traj.t.shape[0] else delta
-        delta_b = DeltaSchedule(dr.knots[[b]], sel(dr.t0_s), sel(dr.dt_s))
+    B = traj.t.shape[0]
+    kin_b = kin.take(B, np.array([b]))
+    delta_b = delta.take(np.array([b])) if delta is not None else None
     if k == 0:
         bad = envelope.violation(BodyState(*(getattr(traj, n)[[b], 0] for n in BodyState._fields)))[0]
         return f"diverged at t = {traj.t[b, 0]:.6g} s (step 0): {bad}"
