@@ -172,6 +172,7 @@ def _flat(kin: FlappingKinematics, delta: DeltaSchedule | None, B: int, M: int):
 
 
 def _rollout_numpy(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid):
+    """Reference rollout: fills rows 1..n_steps of ``out`` and counts valid rows in ``n_valid``."""
     state = state0
     alive = n_valid > 0
     for k in range(1, n_steps + 1):
@@ -186,6 +187,8 @@ def _rollout_numpy(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_v
 
 
 def _rollout_numba(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid):
+    """As _rollout_numpy, through the compiled kernel, in chunks of at most 200 steps whose joint
+    motion (state-independent) is precomputed at every stage time."""
     from . import fast
 
     B, s = state0.batch, model.tableau.c.size
