@@ -18,12 +18,18 @@ N_DELTA = 6  #: number of control parameters Delta (model.md §8)
 DELTA_NAMES = ("d_phi_ms", "d_theta_0s", "d_phi_mk", "d_phi_0s", "d_theta_0k", "d_psi_0k")
 
 
-def _check(name: str, value: object, ok) -> None:
+def _check(name: str, value: object, ok=None) -> None:
+    """Refuse a non-finite value, or one for which ``ok(array)`` is not all true."""
     arr = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(arr)):
         raise ParameterError(f"{name}: must be finite, got {value!r}")
-    if not np.all(ok(arr)):
+    if ok is not None and not np.all(ok(arr)):
         raise ParameterError(f"{name}: out of range, got {value!r}")
+
+
+def _check_fields_finite(obj) -> None:
+    for f in fields(obj):
+        _check(f.name, getattr(obj, f.name))
 
 
 @dataclass(frozen=True)
@@ -43,8 +49,7 @@ class WingStroke:
     psi_N: float = 2.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            _check(f.name, getattr(self, f.name), lambda a: np.ones_like(a, dtype=bool))
+        _check_fields_finite(self)
         _check("phi_K", self.phi_K, lambda a: (a > 0.0) & (a <= 1.0))  # phi_K in (0, 1]
         _check("theta_C", self.theta_C, lambda a: a > 0.0)
 
@@ -58,8 +63,7 @@ class AbdomenStroke:
     theta_A_a: float = 0.0
 
     def __post_init__(self) -> None:
-        for f in fields(self):
-            _check(f.name, getattr(self, f.name), lambda a: np.ones_like(a, dtype=bool))
+        _check_fields_finite(self)
 
 
 @dataclass(frozen=True)
@@ -74,37 +78,30 @@ class FlappingKinematics:
 
     def __post_init__(self) -> None:
         _check("f", self.f, lambda a: a > 0.0)
-        _check("beta", self.beta, lambda a: np.ones_like(a, dtype=bool))
+        _check("beta", self.beta)
 
     @property
     def T(self) -> float | np.ndarray:
         """Flapping period [s]."""
         return 1.0 / np.asarray(self.f, dtype=float)
 
+    def _map(self, fn) -> "FlappingKinematics":
+        """The same kinematics with ``fn`` applied to every parameter array."""
+
+        def map_dc(obj):
+            return type(obj)(**{f.name: fn(getattr(obj, f.name)) for f in fields(obj)})
+
+        return FlappingKinematics(f=fn(self.f), beta=fn(self.beta), right=map_dc(self.right),
+                                  left=map_dc(self.left), abdomen=map_dc(self.abdomen))
+
     def take(self, batch: int, index: np.ndarray) -> "FlappingKinematics":
         """The trajectories ``index`` of a batch of ``batch`` (fields broadcast to (batch,) first)."""
-
-        def sel(v):
-            return np.broadcast_to(np.asarray(v, dtype=float), (batch,))[index]
-
-        def sel_dc(obj):
-            return type(obj)(**{f.name: sel(getattr(obj, f.name)) for f in fields(obj)})
-
-        return FlappingKinematics(f=sel(self.f), beta=sel(self.beta), right=sel_dc(self.right),
-                                  left=sel_dc(self.left), abdomen=sel_dc(self.abdomen))
+        return self._map(lambda v: np.broadcast_to(np.asarray(v, dtype=float), (batch,))[index])
 
     def repeat(self, batch: int, times: int) -> "FlappingKinematics":
         """Each of the ``batch`` trajectories' parameters repeated ``times`` times, (batch*times,):
         for evaluating many instants of every trajectory in one call."""
-
-        def rep(v):
-            return np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (batch,)), times)
-
-        def rep_dc(obj):
-            return type(obj)(**{f.name: rep(getattr(obj, f.name)) for f in fields(obj)})
-
-        return FlappingKinematics(f=rep(self.f), beta=rep(self.beta), right=rep_dc(self.right),
-                                  left=rep_dc(self.left), abdomen=rep_dc(self.abdomen))
+        return self._map(lambda v: np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (batch,)), times))
 
     @staticmethod
     def stack(items: list["FlappingKinematics"]) -> "FlappingKinematics":
