@@ -109,7 +109,7 @@ def _rotation(value: Any, path: str) -> np.ndarray:
     return R
 
 
-def _delta(value: Any, path: str, T: float, n_periods: float) -> DeltaSchedule:
+def _delta(value: Any, path: str, T: float) -> DeltaSchedule:
     data = _mapping(value, path, {"periods"}, {"n_s"})
     n_s = data.get("n_s", 10)
     if isinstance(n_s, bool) or not isinstance(n_s, int) or n_s < 1:
@@ -166,7 +166,7 @@ def parse_scenario(text: str, source: str = "scenario") -> Scenario:
     if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
         raise ScenarioError(f"simulation.substeps_per_period: expected an integer >= 1, got {substeps!r}")
     envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
-    delta = _delta(doc["delta"], "delta", 1.0 / kin.f, periods) if "delta" in doc else None
+    delta = _delta(doc["delta"], "delta", 1.0 / kin.f) if "delta" in doc else None
     return Scenario(model, kin, state0, periods, substeps, envelope, delta, text)
 
 
@@ -176,13 +176,14 @@ def resolve(name_or_path: str) -> Path:
     if p.exists():
         return p
     for candidate in (SCENARIO_DIR / name_or_path, SCENARIO_DIR / f"{name_or_path}.yaml",
-                      *installed_scenario_dirs(name_or_path)):
+                      *_installed_candidates(name_or_path)):
         if candidate.exists():
             return candidate
     raise ScenarioError(f"{name_or_path}: no such file or shipped scenario")
 
 
-def installed_scenario_dirs(name: str) -> list[Path]:
+def _installed_candidates(name: str) -> list[Path]:
+    """Where a shipped scenario lies in an installed (non-symlink) workspace: share/fwuav_sim."""
     try:
         from ament_index_python.packages import get_package_share_directory
     except ImportError:
