@@ -22,5 +22,9 @@ setup(
     description="Flight model and simulator of a Monarch-like flapping-wing UAV.",
     license="BSD-3-Clause",
     tests_require=["pytest"],
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": [
+        "sim_node = fwuav_sim.sim_node:main",
+        "record_node = fwuav_sim.record_node:main",
+        "replay_node = fwuav_sim.replay_node:main",
+    ]},
 )

@@ -76,3 +76,31 @@ def rotation_error(R: np.ndarray) -> np.ndarray:
     """||R^T R - I|| (Frobenius) per matrix. R (..., 3, 3) -> (...)."""
     E = np.swapaxes(R, -1, -2) @ R - np.eye(3)
     return np.sqrt(np.einsum("...ij,...ij->...", E, E))
+
+
+def quaternion_xyzw(R: np.ndarray) -> np.ndarray:
+    """Unit quaternion (x, y, z, w) of rotation matrices R (..., 3, 3), w >= 0 (Shepperd's method)."""
+    R = np.asarray(R, dtype=float)
+    tr = np.trace(R, axis1=-2, axis2=-1)
+    diag = np.stack([R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]], -1)
+    # candidates 4 q_k^2 for k = x, y, z, w; take the largest for a well-conditioned division
+    sq = np.concatenate([1.0 + 2.0 * diag - tr[..., None], (1.0 + tr)[..., None]], -1)
+    k = np.argmax(sq, -1)
+    q = np.empty(R.shape[:-2] + (4,))
+    s = np.sqrt(np.maximum(np.take_along_axis(sq, k[..., None], -1)[..., 0], 0.0)) * 2.0  # 4 |q_k|
+    a = {  # off-diagonal sums and differences
+        "zy": R[..., 2, 1] - R[..., 1, 2], "xz": R[..., 0, 2] - R[..., 2, 0], "yx": R[..., 1, 0] - R[..., 0, 1],
+        "xy": R[..., 0, 1] + R[..., 1, 0], "xz+": R[..., 0, 2] + R[..., 2, 0], "yz": R[..., 1, 2] + R[..., 2, 1],
+    }
+    cases = [
+        (0.25 * s, a["xy"] / s, a["xz+"] / s, a["zy"] / s),
+        (a["xy"] / s, 0.25 * s, a["yz"] / s, a["xz"] / s),
+        (a["xz+"] / s, a["yz"] / s, 0.25 * s, a["yx"] / s),
+        (a["zy"] / s, a["xz"] / s, a["yx"] / s, 0.25 * s),
+    ]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for idx, comps in enumerate(cases):
+            sel = k == idx
+            q[sel] = np.stack(comps, -1)[sel]
+    q *= np.where(q[..., 3:4] < 0.0, -1.0, 1.0)
+    return q

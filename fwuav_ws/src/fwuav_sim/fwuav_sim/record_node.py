@@ -1,0 +1,162 @@
+"""``ros2 run fwuav_sim record_node`` / ``./fwuav record -o DIR``: record fwuav topics to a bag.
+
+Subscribes (serialized, no deserialization) to every fwuav topic and /clock from start-up, and to
+any other topic under the recorded prefixes as it appears; writes a rosbag2 MCAP bag with
+``bag.BagWriter``. SIGINT/SIGTERM close the bag (summary, index, metadata.yaml). Log and
+publish times are simulation time (the last /clock received, as ``ros2 bag record
+--use-sim-time``) or wall time; the EventsExecutor gives no per-message source timestamps.
+"""
+from __future__ import annotations
+
+import importlib
+import struct
+import sys
+import time
+
+import rclpy
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from . import node_runtime, ros_io
+from .bag import BagError, BagWriter, qos_dict
+from .model.params import ParameterError
+from .node_runtime import Param
+
+PARAMS = [
+    Param("output", "", "bag directory to create (must not exist or be empty)"),
+    Param("prefixes", ["/fwuav/", "/clock"], "record every topic whose name starts with one of these"),
+    Param("time_source", "clock", "log time of each message: clock (last /clock, simulation time) | wall"),
+    Param("chunk_bytes", 262144, "close an MCAP chunk at this uncompressed size [bytes]", (1024, 1 << 30)),
+    Param("chunk_seconds", 1.0, "close an MCAP chunk at the latest this long after its first message [s]",
+          (0.01, 3600.0)),
+    Param("compression", "lz4", "chunk compression: lz4 | none"),
+    Param("discovery_period_s", 0.5, "how often to look for new topics [s]", (0.05, 60.0)),
+]
+_POLICY = {"history": {1: "keep_last", 2: "keep_all"}, "reliability": {1: "reliable", 2: "best_effort"},
+           "durability": {1: "transient_local", 2: "volatile"}}
+
+
+def _clock_ns(cdr: bytes) -> int:
+    """builtin_interfaces/Time of a serialized rosgraph_msgs/Clock (4-byte CDR header, int32, uint32)."""
+    sec, nanosec = struct.unpack_from("<iI" if cdr[1] == 1 else ">iI", cdr, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+def _offered(node: Node, topic: str) -> list[dict]:
+    out = []
+    for info in node.get_publishers_info_by_topic(topic):
+        q = info.qos_profile
+        out.append(qos_dict(_POLICY["history"].get(int(q.history), "keep_last"), q.depth,
+                            _POLICY["reliability"].get(int(q.reliability), "reliable"),
+                            _POLICY["durability"].get(int(q.durability), "volatile")))
+    return out
+
+
+def _msg_class(type_name: str):
+    pkg, _, name = type_name.split("/")
+    return getattr(importlib.import_module(f"{pkg}.msg"), name)
+
+
+class RecordNode(Node):
+    def __init__(self) -> None:
+        super().__init__("fwuav_recorder")
+        v = node_runtime.declare(self, PARAMS)
+        if not v["output"]:
+            raise ParameterError("output: the bag directory is required")
+        if v["time_source"] not in ("clock", "wall"):
+            raise ParameterError(f"time_source: must be clock or wall, got {v['time_source']!r}")
+        if v["compression"] not in ("lz4", "none"):
+            raise ParameterError(f"compression: must be lz4 or none, got {v['compression']!r}")
+        self.prefixes = list(v["prefixes"])
+        self.sim_time = v["time_source"] == "clock"
+        self.bag = BagWriter(v["output"], chunk_bytes=v["chunk_bytes"], chunk_seconds=v["chunk_seconds"],
+                             compression="" if v["compression"] == "none" else v["compression"])
+        self.last_clock_ns = 0
+        self.last_log_ns = 0
+        self.channels: dict[str, int] = {}
+        self.types: dict[str, str] = {}
+        self.subs = {}
+        for name, (topic, msg_type) in ros_io.TOPICS.items():  # known topics: subscribed before any publisher
+            full = self.resolve_topic_name(topic)
+            if self._wanted(full):
+                self._subscribe(full, _type_name(msg_type), ros_io.QOS[name])
+        self.create_timer(v["discovery_period_s"], self._discover)
+
+    def _wanted(self, topic: str) -> bool:
+        return any(topic.startswith(p) for p in self.prefixes)
+
+    def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
+        self.types[topic] = type_name
+        cb = (lambda data, t=topic: self._on_message(t, data))  # EventsExecutor: no MessageInfo callbacks
+        self.subs[topic] = self.create_subscription(_msg_class(type_name), topic, cb, qos, raw=True)
+
+    def _discover(self) -> None:
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self.subs or not self._wanted(topic) or len(types) != 1:
+                continue
+            offered = self.get_publishers_info_by_topic(topic)
+            if not offered:
+                continue
+            latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in offered)
+            reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in offered)
+            qos = QoSProfile(depth=1000,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+                             reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT)
+            try:
+                self._subscribe(topic, types[0], qos)
+            except (ImportError, AttributeError) as exc:
+                self.get_logger().warning(f"{topic}: type {types[0]} not importable, not recorded ({exc})")
+                self.subs[topic] = None
+
+    def _on_message(self, topic: str, data: bytes) -> None:
+        if topic == "/clock":
+            self.last_clock_ns = _clock_ns(data)
+        now = self.last_clock_ns if self.sim_time else time.time_ns()
+        self.last_log_ns = max(self.last_log_ns, now)
+        cid = self.channels.get(topic)
+        if cid is None:
+            cid = self.channels[topic] = self.bag.add_topic(topic, self.types[topic], _offered(self, topic))
+        self.bag.write(cid, self.last_log_ns, data)  # publish time = log time (same clock)
+
+    def close(self) -> None:
+        self.bag.close()
+
+
+def _type_name(msg_type) -> str:
+    return f"{msg_type.__module__.split('.')[0]}/msg/{msg_type.__name__}"
+
+
+def _executor():
+    try:
+        from rclpy.experimental import EventsExecutor  # C++ event queue: far higher message throughput
+
+        return EventsExecutor()
+    except ImportError:
+        return rclpy.executors.SingleThreadedExecutor()
+
+
+def main(argv: list[str] | None = None) -> int:
+    stop = node_runtime.init(argv if argv is not None else sys.argv)
+    try:
+        node = RecordNode()
+    except (ParameterError, BagError) as exc:
+        rclpy.try_shutdown()
+        return node_runtime.fail("record_node", f"invalid parameter: {exc}")
+    executor = _executor()
+    executor.add_node(node)
+    print(f"recording to {node.bag.dir}", flush=True)
+    try:
+        while not stop.requested:
+            executor.spin_once(timeout_sec=0.1)
+    finally:
+        node.close()
+        counts = node.bag.message_counts()
+        print(f"closed {node.bag.mcap_path}: {sum(counts.values())} messages on {len(counts)} topics", flush=True)
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

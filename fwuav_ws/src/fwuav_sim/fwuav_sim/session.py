@@ -1,0 +1,170 @@
+"""The simulator's workspace, free of ROS: settings, command checks and period-by-period flight.
+
+The simulator node (``sim_node.py``) only translates between ROS messages and this module. A
+``Session`` flies one flapping period at a time with ``simulate`` (the same call as
+``./fwuav simulate``), so a run split into periods reproduces the offline run.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from typing import NamedTuple
+
+import numpy as np
+
+from .model.kinematics import N_DELTA, DeltaSchedule
+from .model.params import ParameterError
+from .model.simulate import BodyState, simulate
+from .scenario import Scenario
+
+#: Allowed range of each numeric setting (inclusive), shared by validation and the ROS descriptors.
+RANGES: dict[str, tuple[float, float]] = {
+    "substeps_per_period": (1, 100_000),
+    "periods": (0, 10_000_000),
+    "real_time_factor": (0.0, 1000.0),
+    "command_timeout_s": (0.001, 86_400.0),
+    "wait_for_controller_s": (0.0, 86_400.0),
+    "delta_bound_rad": (0.0, 1.5),
+    "n_s": (1, 1000),
+}
+ON_TIMEOUT = ("hold", "stop")
+BOUNDARY_TOL_RAD = 1e-12  #: |Delta| accepted as zero at a period boundary (model.md §8)
+TIME_TOL_S = 1e-9  #: accepted mismatch of a command's start and knot times
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """How the simulator runs; every field is validated on construction (ParameterError names it).
+
+    periods: flapping periods to fly, 0 = until stopped. real_time_factor: flight seconds per
+    wall second in free-running mode, 0 = as fast as possible. on_timeout: 'hold' flies the
+    period with Delta = 0 and a warning, 'stop' ends the run. delta_bound_rad: largest |Delta|
+    accepted in a command. n_s: knot intervals per period of a command (model.md §8).
+    """
+
+    substeps_per_period: int = 100
+    periods: int = 0
+    lockstep: bool = True
+    real_time_factor: float = 1.0
+    command_timeout_s: float = 30.0
+    on_timeout: str = "hold"
+    wait_for_controller_s: float = 0.0
+    delta_bound_rad: float = 0.5
+    n_s: int = 10
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if f.name in RANGES:
+                lo, hi = RANGES[f.name]
+                integral = f.type == "int"
+                ok_type = isinstance(value, int) if integral else isinstance(value, (int, float))
+                if isinstance(value, bool) or not ok_type or not (lo <= value <= hi):
+                    kind = "an integer" if integral else "a number"
+                    raise ParameterError(f"{f.name}: must be {kind} in [{lo:g}, {hi:g}], got {value!r}")
+        if not isinstance(self.lockstep, bool):
+            raise ParameterError(f"lockstep: must be true or false, got {self.lockstep!r}")
+        if self.on_timeout not in ON_TIMEOUT:
+            raise ParameterError(f"on_timeout: must be one of {', '.join(ON_TIMEOUT)}, got {self.on_timeout!r}")
+
+
+class CommandError(ValueError):
+    """A wing-kinematics command is refused; the message says why."""
+
+
+def check_command(period_index: int, start_time_s: float, knot_times_s, delta, expected_period: int,
+                  period_start_s: float, T_s: float, settings: SimSettings) -> np.ndarray:
+    """The knots (6, n_s+1) [rad] of a valid command for ``expected_period``, else CommandError.
+
+    A command must name the period about to be flown, start at its boundary, carry n_s + 1 knot
+    times T/n_s apart and 6 x (n_s + 1) finite values within the bound, zero at both ends (§8).
+    """
+    n_s = settings.n_s
+    if period_index != expected_period:
+        raise CommandError(f"period_index {period_index}: expected {expected_period}")
+    if abs(start_time_s - period_start_s) > TIME_TOL_S:
+        raise CommandError(f"start_time_s {start_time_s!r}: period {expected_period} starts at {period_start_s!r} s")
+    times = np.asarray(knot_times_s, dtype=float)
+    want = period_start_s + np.arange(n_s + 1) * (T_s / n_s)
+    if times.shape != want.shape or not np.all(np.abs(times - want) <= TIME_TOL_S):
+        raise CommandError(f"knot_times_s: expected {n_s + 1} times {T_s / n_s:.6g} s apart from {period_start_s:.6g} s")
+    values = np.asarray(delta, dtype=float)
+    if values.size != N_DELTA * (n_s + 1):
+        raise CommandError(f"delta: expected {N_DELTA} x {n_s + 1} = {N_DELTA * (n_s + 1)} values, got {values.size}")
+    knots = values.reshape(N_DELTA, n_s + 1)
+    if not np.all(np.isfinite(knots)):
+        raise CommandError("delta: every value must be finite")
+    worst = float(np.abs(knots).max())
+    if worst > settings.delta_bound_rad:
+        raise CommandError(f"delta: |Delta| = {worst:.4g} rad exceeds delta_bound_rad {settings.delta_bound_rad:g} rad")
+    if np.abs(knots[:, [0, -1]]).max() > BOUNDARY_TOL_RAD:
+        raise CommandError("delta: must be 0 at both period boundaries (model.md §8)")
+    knots = knots.copy()
+    knots[:, [0, -1]] = 0.0
+    return knots
+
+
+class PeriodSamples(NamedTuple):
+    """One flown period at every substep boundary: rows 0..S (row 0 the start, row S the end).
+
+    t (S+1,) [s]; state: BodyState with batch axis = rows; diagnostics: the arrays of
+    ``simulate(..., diagnostics=True)`` per row; n_valid rows before any divergence; status None
+    or the divergence message.
+    """
+
+    period_index: int
+    t: np.ndarray
+    state: BodyState
+    diagnostics: dict
+    n_valid: int
+    status: str | None
+
+
+class Session:
+    """The mutable workspace of one simulator run: the current state, time and period."""
+
+    def __init__(self, scenario: Scenario, settings: SimSettings) -> None:
+        self.scenario = scenario
+        self.settings = settings
+        self.T_s = float(scenario.kinematics.T)
+        self.state = scenario.state0
+        self.period_index = 0
+
+    @property
+    def period_start_s(self) -> float:
+        return self.period_index * self.T_s
+
+    def fly_period(self, knots: np.ndarray | None) -> PeriodSamples:
+        """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0)."""
+        sc, S = self.scenario, self.settings.substeps_per_period
+        t0 = self.period_start_s
+        delta = None
+        if knots is not None:
+            delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=self.T_s / (knots.shape[1] - 1))
+        traj = simulate(sc.model, sc.kinematics, self.state, 1, S, delta=delta, t0_s=t0,
+                        envelope=sc.envelope, diagnostics=True)
+        rows = BodyState(traj.x[0], traj.R[0], traj.x_dot[0], traj.Omega[0])
+        out = PeriodSamples(self.period_index, traj.t[0], rows, {k: v[0] for k, v in traj.diagnostics.items()},
+                            int(traj.n_valid[0]), traj.status[0])
+        if out.status is None:
+            self.state = traj.state_at(S)
+            self.period_index += 1
+        return out
+
+
+def settings_from(values: dict) -> SimSettings:
+    """SimSettings from a mapping of field values (unknown keys refused)."""
+    names = {f.name for f in fields(SimSettings)}
+    unknown = set(values) - names
+    if unknown:
+        raise ParameterError(f"{sorted(unknown)[0]}: unknown setting (allowed: {', '.join(sorted(names))})")
+    return SimSettings(**values)
+
+
+def boundary_samples(session: Session) -> PeriodSamples:
+    """The state at the start of the current period as a one-row PeriodSamples (energy only):
+    what is known before the period's command arrives."""
+    from .model.dynamics import hover_energy
+
+    st = session.state
+    E = hover_energy(session.scenario.model.params, st.x, st.x_dot)
+    return PeriodSamples(session.period_index, np.array([session.period_start_s]), st, {"E": E}, 1, None)

@@ -1,0 +1,223 @@
+"""``ros2 run fwuav_sim sim_node`` / ``./fwuav sim``: the flight model as a ROS 2 node.
+
+Wiring only: parameters -> SimSettings and a Scenario, commands -> check_command, the Session
+flies each period, and ros_io turns its samples into messages. At every period boundary the node
+publishes the state, then (lock-step) waits for the command of that period, flies the period and
+publishes every substep in simulation time. Exit status: 0 done or stopped by a signal,
+1 diverged, 2 invalid parameters, 3 stopped on a command timeout.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+from . import node_runtime, ros_io
+from .geometry import body_dimensions, butterfly
+from .model.kinematics import joint_motion
+from .model.params import ParameterError
+from .model.simulate import make_model
+from .node_runtime import Param
+from .scenario import ScenarioError, load_scenario
+from .session import RANGES, CommandError, Session, boundary_samples, check_command, settings_from
+
+PARAMS = [
+    Param("scenario", "hover_abdomen", "scenario YAML file or shipped name: initial state, hover kinematics, model"),
+    Param("variant", "", "aerodynamic model variant (paper | consistent); empty: the scenario's"),
+    Param("substeps_per_period", 100, "integrator steps per flapping period", RANGES["substeps_per_period"]),
+    Param("periods", 0, "flapping periods to fly; 0 = until stopped", RANGES["periods"]),
+    Param("lockstep", True, "wait at each period boundary for that period's command"),
+    Param("real_time_factor", 1.0, "free-running pace, flight s per wall s; 0 = as fast as possible",
+          RANGES["real_time_factor"]),
+    Param("command_timeout_s", 30.0, "lock-step: longest wait for a period's command [s]", RANGES["command_timeout_s"]),
+    Param("on_timeout", "hold", "on a command timeout: hold (fly Delta = 0, warn) | stop"),
+    Param("wait_for_controller_s", 0.0, "lock-step: wait this long at start for a command publisher [s]",
+          RANGES["wait_for_controller_s"]),
+    Param("delta_bound_rad", 0.5, "largest |Delta| accepted in a command [rad]", RANGES["delta_bound_rad"]),
+    Param("n_s", 10, "knot intervals per period in a command (model.md §8)", RANGES["n_s"]),
+    Param("wait_for_subscribers", 0, "before the first period, wait for this many body-state subscribers "
+          "(e.g. 1 for a recorder)", (0, 1000)),
+    Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
+]
+NODE_KEYS = ("scenario", "variant", "wait_for_subscribers", "startup_timeout_s")  # not SimSettings fields
+
+
+class SimNode(Node):
+    def __init__(self) -> None:
+        super().__init__("fwuav_sim")
+        values = node_runtime.declare(self, PARAMS)
+        self.settings = settings_from({k: v for k, v in values.items() if k not in NODE_KEYS})
+        self.wait_subscribers, self.startup_timeout_s = values["wait_for_subscribers"], values["startup_timeout_s"]
+        scenario = load_scenario(values["scenario"])
+        if values["variant"]:
+            scenario = _with_variant(scenario, values["variant"])
+        self.session = Session(scenario, self.settings)
+        self.dims = body_dimensions()
+        self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
+                    for name, (topic, msg_type) in ros_io.TOPICS.items()
+                    if name not in ("command", "controller_status")}
+        topic, msg_type = ros_io.TOPICS["command"]
+        self.command_topic = self.resolve_topic_name(topic)
+        self.create_subscription(msg_type, topic, self._on_command, ros_io.QOS["command"])
+        self.commands: dict[int, np.ndarray] = {}
+        self.controller_seen = False
+        self.warned_open_loop = False
+        self.executor_ = SingleThreadedExecutor()
+        self.executor_.add_node(self)
+
+    # -- commands ----------------------------------------------------------------------------
+    def _on_command(self, msg) -> None:
+        self.controller_seen = True
+        s = self.session
+        try:
+            knots = check_command(msg.period_index, msg.start_time_s, msg.knot_times_s, msg.delta,
+                                  s.period_index, s.period_start_s, s.T_s, self.settings)
+        except CommandError as exc:
+            self.get_logger().error(f"command refused: {exc}")
+            return
+        self.commands[msg.period_index] = knots
+
+    def _controller_expected(self) -> bool:
+        return (self.controller_seen or self.settings.wait_for_controller_s > 0
+                or self.count_publishers(self.command_topic) > 0)
+
+    def _spin_for(self, seconds: float, done=lambda: False, stop=None) -> None:
+        end = time.monotonic() + seconds
+        while not done() and not (stop and stop.requested):
+            left = end - time.monotonic()
+            if left <= 0:
+                break
+            self.executor_.spin_once(timeout_sec=min(left, 0.05))
+
+    def wait_for_subscribers(self, stop) -> None:
+        """Hold the first sample until the wanted subscribers (a recorder) are matched."""
+        if self.wait_subscribers == 0:
+            return
+        topic = self.pub["body_state"].topic_name
+        self._spin_for(self.startup_timeout_s, lambda: self.count_subscribers(topic) >= self.wait_subscribers, stop)
+        if self.count_subscribers(topic) < self.wait_subscribers:
+            self.get_logger().warning(f"only {self.count_subscribers(topic)} of {self.wait_subscribers} subscribers "
+                                      f"on {topic} after {self.startup_timeout_s:g} s: starting anyway")
+        self._spin_for(0.2, stop=stop)  # let the reliable writers finish matching
+
+    def wait_for_controller(self, stop) -> bool:
+        """Lock-step start-up: wait for a command publisher; False if the run must stop."""
+        wait = self.settings.wait_for_controller_s
+        if not (self.settings.lockstep and wait > 0):
+            return True
+        self._spin_for(wait, lambda: self.count_publishers(self.command_topic) > 0, stop)
+        if self.count_publishers(self.command_topic) > 0 or stop.requested:
+            return True
+        return self._timed_out(f"no controller publishing on {self.command_topic} after {wait:g} s")
+
+    def _timed_out(self, why: str) -> bool:
+        if self.settings.on_timeout == "stop":
+            self.get_logger().error(f"{why}: stopping (on_timeout = stop)")
+            return False
+        self.get_logger().warning(f"{why}: flying Delta = 0 (on_timeout = hold)")
+        return True
+
+    def command_for(self, period: int, stop) -> tuple[bool, np.ndarray | None]:
+        """(go on?, knots or None for Delta = 0) for the period about to be flown."""
+        self.executor_.spin_once(timeout_sec=0.0)
+        if period not in self.commands and self.settings.lockstep:
+            if self._controller_expected():
+                self._spin_for(self.settings.command_timeout_s, lambda: period in self.commands, stop)
+                if period not in self.commands and not stop.requested:
+                    go = self._timed_out(f"period {period}: no command within {self.settings.command_timeout_s:g} s")
+                    return go, None
+            elif not self.warned_open_loop:
+                self.get_logger().warning(f"no controller publishing on {self.command_topic}: open loop (Delta = 0)")
+                self.warned_open_loop = True
+        knots = self.commands.pop(period, None)
+        for old in [p for p in self.commands if p < period]:
+            del self.commands[old]
+        return True, knots
+
+    # -- publishing --------------------------------------------------------------------------
+    def publish_state(self, msgs: ros_io.SampleMessages, row: int) -> None:
+        self.pub["clock"].publish(msgs.clock(row))
+        self.pub["body_state"].publish(msgs.body_state(row))
+        self.pub["odometry"].publish(msgs.odometry(row))
+
+    def publish_joints(self, msgs: ros_io.SampleMessages, row: int) -> None:
+        self.pub["wing_state"].publish(msgs.wing_state(row))
+        self.pub["diagnostics"].publish(msgs.diagnostics(row))
+
+    def publish_markers(self) -> None:
+        s = self.session
+        t = np.array([s.period_start_s])
+        joints = joint_motion(s.scenario.kinematics, t)  # Delta = 0 at a boundary: the angles need no command
+        b = butterfly(s.scenario.model.params, self.dims, s.state, joints)
+        self.pub["markers"].publish(ros_io.marker_array(b, s.period_start_s))
+
+    # -- the run -----------------------------------------------------------------------------
+    def run(self, stop) -> int:
+        S, periods = self.settings.substeps_per_period, self.settings.periods
+        pace = self.settings.real_time_factor if not self.settings.lockstep else 0.0
+        self.wait_for_subscribers(stop)
+        if not self.wait_for_controller(stop):
+            return 3
+        wall0, t_start = time.monotonic(), self.session.period_start_s
+        last = None
+        while not stop.requested and (periods == 0 or self.session.period_index < periods):
+            p = self.session.period_index
+            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S), 0)
+            self.publish_markers()
+            go, knots = self.command_for(p, stop)
+            if not go:
+                return 3
+            if stop.requested:
+                break
+            samples = self.session.fly_period(knots)
+            msgs = ros_io.SampleMessages(samples, S)
+            last = (msgs, samples)
+            self.publish_joints(msgs, 0)
+            for row in range(1, min(S, samples.n_valid)):
+                if pace > 0:
+                    self._spin_for(wall0 + (samples.t[row] - t_start) / pace - time.monotonic(), stop=stop)
+                self.publish_state(msgs, row)
+                self.publish_joints(msgs, row)
+            if samples.status is not None:
+                self.get_logger().error(f"simulation stopped: {samples.status}")
+                self._linger(stop)
+                return 1
+        if last is not None and self.session.period_index == last[1].period_index + 1:
+            msgs = last[0]
+            self.publish_state(msgs, S)  # the final boundary, with the last period's Delta
+            self.publish_joints(msgs, S)
+        self.get_logger().info(f"done: {self.session.period_index} periods, t = {self.session.period_start_s:.6g} s")
+        self._linger(stop)
+        return 0
+
+    def _linger(self, stop, seconds: float = 0.5) -> None:
+        """Keep serving briefly so reliable subscribers receive the last samples."""
+        self._spin_for(seconds, stop=stop)
+
+
+def _with_variant(scenario, variant: str):
+    from dataclasses import replace
+
+    return replace(scenario, model=make_model(variant, scenario.model.aero.n_stations))
+
+
+def main(argv: list[str] | None = None) -> int:
+    stop = node_runtime.init(argv if argv is not None else sys.argv)
+    try:
+        node = SimNode()
+    except (ParameterError, ScenarioError) as exc:
+        rclpy.try_shutdown()
+        return node_runtime.fail("sim_node", f"invalid parameter: {exc}")
+    try:
+        return node.run(stop)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
