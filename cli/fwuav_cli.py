@@ -66,7 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("shell", help="an interactive shell with the workspace sourced")
     p.set_defaults(func=cmd_shell)
 
-    from_modules = [_simulate_parser, _bench_parser]
+    from_modules = [_simulate_parser, _sim_parser, _record_parser, _replay_parser, _plot_parser, _bench_parser]
     for add in from_modules:
         add(sub)
     return parser
@@ -85,6 +85,81 @@ def _bench_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--repeats", type=int, default=7, help="timed repetitions per case (median reported)")
     p.add_argument("--batch", type=int, default=128, help="batch size of the batched case")
     p.set_defaults(func=lambda a: _run("fwuav_sim.bench", a))
+
+
+def _ros_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--ros-args", nargs=argparse.REMAINDER, default=[], dest="ros_args", metavar="ARG",
+                   help="everything after this goes to the node as ROS arguments (e.g. -p name:=value)")
+
+
+def _sim_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sim", help="run the simulator node (publishes state, waits for commands)",
+                       description="Runs fwuav_sim/sim_node. Lock-step by default: at each period boundary it "
+                                   "waits for the command of that period if a controller publishes one.")
+    p.add_argument("--scenario", help="scenario YAML file or shipped name (default hover_abdomen)")
+    p.add_argument("--variant", choices=["paper", "consistent"], help="aerodynamic variant (default: the scenario's)")
+    p.add_argument("--periods", type=int, help="flapping periods to fly (default 0 = until Ctrl-C)")
+    p.add_argument("--free-running", action="store_true", help="do not wait for commands; pace by --rate")
+    p.add_argument("--rate", type=float, help="free-running real-time factor (default 1; 0 = as fast as possible)")
+    p.add_argument("--params-file", help="ROS parameter YAML file for the node")
+    _ros_args(p)
+    p.set_defaults(func=lambda a: _node("fwuav_sim.sim_node", a, {
+        "scenario": a.scenario, "variant": a.variant, "periods": a.periods,
+        "lockstep": False if a.free_running else None, "real_time_factor": a.rate}))
+
+
+def _record_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("record", help="record every fwuav topic and /clock to a rosbag2 MCAP bag (Ctrl-C ends)")
+    p.add_argument("-o", "--output", required=True, help="bag directory to create")
+    p.add_argument("--wall-time", action="store_true", help="log times from the wall clock instead of /clock")
+    p.add_argument("--params-file", help="ROS parameter YAML file for the node")
+    _ros_args(p)
+    p.set_defaults(func=lambda a: _node("fwuav_sim.record_node", a, {
+        "output": a.output, "time_source": "wall" if a.wall_time else None}))
+
+
+def _replay_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("replay", help="republish a recorded bag with /clock")
+    p.add_argument("bag", help="bag directory")
+    p.add_argument("--rate", type=float, default=1.0, help="multiple of recorded time (default 1; 0 = as fast as possible)")
+    p.add_argument("--topics", nargs="+", help="replay only these topics")
+    p.add_argument("--params-file", help="ROS parameter YAML file for the node")
+    _ros_args(p)
+    p.set_defaults(func=lambda a: _node("fwuav_sim.replay_node", a, {
+        "bag": a.bag, "rate": a.rate, "topics": a.topics}))
+
+
+def _plot_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("plot", help="figures (Fig. 2 and 3 panels, PNG + SVG) from a recorded bag")
+    p.add_argument("bag", help="bag directory")
+    p.add_argument("-o", "--output", required=True, help="directory for the figures")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.plot", a))
+
+
+def _param_value(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, list):
+        return "[" + ",".join(str(v) for v in value) + "]"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def _node(module: str, args: argparse.Namespace, params: dict) -> int:
+    """Run a node's main() with the given parameters (None = the node's default) as ROS arguments."""
+    import importlib
+
+    argv = [module.rsplit(".", 1)[1], "--ros-args"]
+    if getattr(args, "params_file", None):
+        argv += ["--params-file", args.params_file]
+    for name, value in params.items():
+        if value is not None:
+            argv += ["-p", f"{name}:={_param_value(value)}"]
+    extra = list(args.ros_args)
+    if extra and extra[0] == "--ros-args":
+        extra = extra[1:]
+    return int(importlib.import_module(module).main(argv + extra) or 0)
 
 
 def _run(module: str, args: argparse.Namespace) -> int:

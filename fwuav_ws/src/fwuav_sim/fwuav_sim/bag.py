@@ -386,6 +386,25 @@ class BagReader:
         self.topics: dict[str, BagTopic] = {}
         self.truncated = False
 
+    def topic_list(self) -> dict[str, BagTopic]:
+        """Every recorded topic: from the summary of a closed bag, else by a scan of the file."""
+        from mcap.reader import make_reader
+
+        with open(self.path, "rb") as f:
+            try:
+                summary = make_reader(f).get_summary()
+            except Exception:  # no summary (a bag cut short): scan
+                summary = None
+        if summary is None:
+            for _ in self.messages(set()):
+                pass
+            return dict(self.topics)
+        for ch in summary.channels.values():
+            s = summary.schemas[ch.schema_id]
+            qos = yaml.safe_load(ch.metadata.get("offered_qos_profiles", "")) or []
+            self.topics.setdefault(ch.topic, BagTopic(ch.topic, s.name, s.data.decode(), qos))
+        return dict(self.topics)
+
     def messages(self, topics: set[str] | None = None) -> Iterator[BagMessage]:
         schemas: dict[int, Schema] = {}
         channels: dict[int, Channel] = {}
@@ -425,6 +444,7 @@ def decoded(directory: str | Path, topics: set[str] | None = None):
     for m in reader.messages(topics):
         if m.topic not in decoders:
             t = reader.topics[m.topic]
-            schema = Schema(id=0, name=t.type_name, encoding="ros2msg", data=t.definition.encode())
+            schema = Schema(id=len(decoders) + 1, name=t.type_name, encoding="ros2msg",  # the factory caches by id
+                            data=t.definition.encode())
             decoders[m.topic] = factory.decoder_for("cdr", schema)
         yield m, decoders[m.topic](m.data)

@@ -78,3 +78,15 @@ def declare(node: Node, table: list[Param]) -> dict[str, Any]:
 def fail(node_name: str, message: str, code: int = 2) -> int:
     print(f"{node_name}: {message}", file=sys.stderr, flush=True)
     return code
+
+
+def spin_for(executor, seconds: float, done=None, stop: StopFlag | None = None) -> None:
+    """Serve callbacks for up to ``seconds``, returning early once ``done()`` or a stop request."""
+    import time
+
+    end = time.monotonic() + seconds
+    while not (done and done()) and not (stop and stop.requested):
+        left = end - time.monotonic()
+        if left <= 0:
+            break
+        executor.spin_once(timeout_sec=min(left, 0.05))

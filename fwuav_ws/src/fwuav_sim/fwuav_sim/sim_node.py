@@ -85,13 +85,8 @@ class SimNode(Node):
         return (self.controller_seen or self.settings.wait_for_controller_s > 0
                 or self.count_publishers(self.command_topic) > 0)
 
-    def _spin_for(self, seconds: float, done=lambda: False, stop=None) -> None:
-        end = time.monotonic() + seconds
-        while not done() and not (stop and stop.requested):
-            left = end - time.monotonic()
-            if left <= 0:
-                break
-            self.executor_.spin_once(timeout_sec=min(left, 0.05))
+    def _spin_for(self, seconds: float, done=None, stop=None) -> None:
+        node_runtime.spin_for(self.executor_, seconds, done, stop)
 
     def wait_for_subscribers(self, stop) -> None:
         """Hold the first sample until the wanted subscribers (a recorder) are matched."""
@@ -162,7 +157,7 @@ class SimNode(Node):
         self.wait_for_subscribers(stop)
         if not self.wait_for_controller(stop):
             return 3
-        wall0, t_start = time.monotonic(), self.session.period_start_s
+        wall0, t_start, p_start = time.monotonic(), self.session.period_start_s, self.session.period_index
         last = None
         while not stop.requested and (periods == 0 or self.session.period_index < periods):
             p = self.session.period_index
@@ -190,7 +185,9 @@ class SimNode(Node):
             msgs = last[0]
             self.publish_state(msgs, S)  # the final boundary, with the last period's Delta
             self.publish_joints(msgs, S)
-        self.get_logger().info(f"done: {self.session.period_index} periods, t = {self.session.period_start_s:.6g} s")
+        flown, wall = self.session.period_index - p_start, time.monotonic() - wall0
+        self.get_logger().info(f"done: {flown} periods, t = {self.session.period_start_s:.6g} s, in {wall:.3f} s wall "
+                               f"({flown * self.session.T_s / max(wall, 1e-9):.2f}x real time)")
         self._linger(stop)
         return 0
 

@@ -1,0 +1,117 @@
+"""``ros2 run fwuav_sim replay_node`` / ``./fwuav replay DIR``: republish a recorded bag.
+
+Publishers are created for every selected topic before the first message, with the recorded
+QoS (reliability, durability). Messages go out in file order, paced by their log times at
+``rate`` x real time (0 = as fast as possible), with /clock: the recorded one if the bag has it
+and it is selected, else one synthesized at each new log time.
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+
+from . import node_runtime
+from .bag import BagError, BagReader
+from .model.params import ParameterError
+from .node_runtime import Param
+from .record_node import _msg_class
+from .ros_io import stamp
+
+PARAMS = [
+    Param("bag", "", "bag directory (or .mcap file) to replay"),
+    Param("rate", 1.0, "replay speed, multiple of recorded time; 0 = as fast as possible", (0.0, 1e6)),
+    Param("topics", [""], "topics to replay; empty = all"),
+    Param("wait_for_subscribers", 0, "before the first message, wait for this many subscribers on any replayed "
+          "topic", (0, 1000)),
+    Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
+]
+
+
+def _qos(profiles: list[dict]) -> QoSProfile:
+    """The recorded publishers' reliability and durability, keep-last 1000."""
+    latched = bool(profiles) and all(p.get("durability") == "transient_local" for p in profiles)
+    best_effort = any(p.get("reliability") == "best_effort" for p in profiles)
+    return QoSProfile(depth=1 if latched else 1000,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
+                      reliability=ReliabilityPolicy.BEST_EFFORT if best_effort else ReliabilityPolicy.RELIABLE)
+
+
+class ReplayNode(Node):
+    def __init__(self) -> None:
+        super().__init__("fwuav_replay")
+        v = node_runtime.declare(self, PARAMS)
+        if not v["bag"]:
+            raise ParameterError("bag: the bag directory is required")
+        self.reader = BagReader(v["bag"])
+        self.rate = v["rate"]
+        recorded = self.reader.topic_list()
+        wanted = [t for t in v["topics"] if t]
+        unknown = [t for t in wanted if t not in recorded]
+        if unknown:
+            raise ParameterError(f"topics: {unknown[0]} is not in the bag (recorded: {', '.join(sorted(recorded))})")
+        self.selected = set(wanted or recorded)
+        self.pubs = {t: self.create_publisher(_msg_class(recorded[t].type_name), t, _qos(recorded[t].qos))
+                     for t in sorted(self.selected)}
+        self.synth_clock = "/clock" not in self.selected
+        if self.synth_clock:
+            self.pubs["/clock"] = self.create_publisher(Clock, "/clock", _qos([]))
+        self.wait_subscribers, self.startup_timeout_s = v["wait_for_subscribers"], v["startup_timeout_s"]
+        self.executor_ = SingleThreadedExecutor()
+        self.executor_.add_node(self)
+
+    def _spin_for(self, seconds: float, done=None, stop=None) -> None:
+        node_runtime.spin_for(self.executor_, seconds, done, stop)
+
+    def _subscribers(self) -> int:
+        return max(p.get_subscription_count() for p in self.pubs.values())
+
+    def run(self, stop) -> int:
+        if self.wait_subscribers:
+            self._spin_for(self.startup_timeout_s, lambda: self._subscribers() >= self.wait_subscribers, stop)
+            self._spin_for(0.2, stop=stop)
+        wall0 = t0 = None
+        last_clock, n = None, 0
+        for m in self.reader.messages(self.selected):
+            if stop.requested:
+                break
+            if t0 is None:
+                wall0, t0 = time.monotonic(), m.log_time_ns
+            if self.rate > 0:
+                delay = wall0 + (m.log_time_ns - t0) * 1e-9 / self.rate - time.monotonic()
+                if delay > 0:
+                    time.sleep(delay)
+            if self.synth_clock and m.log_time_ns != last_clock:
+                self.pubs["/clock"].publish(Clock(clock=stamp(m.log_time_ns * 1e-9)))
+                last_clock = m.log_time_ns
+            self.pubs[m.topic].publish(m.data)  # serialized CDR, republished as is
+            n += 1
+        if self.reader.truncated:
+            self.get_logger().warning(f"{self.reader.path}: the file ends inside a record (a recording cut short); "
+                                      "replayed everything before it")
+        self.get_logger().info(f"replayed {n} messages on {len(self.selected)} topics")
+        self._spin_for(0.5, stop=stop)  # let reliable subscribers receive the tail
+        return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    stop = node_runtime.init(argv if argv is not None else sys.argv)
+    try:
+        node = ReplayNode()
+    except (ParameterError, BagError) as exc:
+        rclpy.try_shutdown()
+        return node_runtime.fail("replay_node", f"invalid parameter: {exc}")
+    try:
+        return node.run(stop)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,73 @@
+"""Start fwuav nodes and test helpers as separate processes, with output captured to files."""
+from __future__ import annotations
+
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+
+def ros_argv(params: dict) -> list[str]:
+    argv = ["--ros-args"]
+    for name, value in params.items():
+        if isinstance(value, bool):
+            value = "true" if value else "false"
+        elif isinstance(value, list):
+            value = "[" + ",".join(map(str, value)) + "]"
+        argv += ["-p", f"{name}:={value}"]
+    return argv
+
+
+class Proc:
+    """One child process; stdout and stderr go to files in ``logdir``."""
+
+    def __init__(self, name: str, argv: list[str], env: dict, logdir: Path) -> None:
+        self.name = name
+        self.out_path, self.err_path = logdir / f"{name}.out", logdir / f"{name}.err"
+        self._out, self._err = open(self.out_path, "w"), open(self.err_path, "w")
+        self.popen = subprocess.Popen(argv, env=env, stdout=self._out, stderr=self._err)
+
+    @classmethod
+    def node(cls, name: str, module: str, params: dict, env: dict, logdir: Path) -> "Proc":
+        return cls(name, [sys.executable, "-m", module, *ros_argv(params)], env, logdir)
+
+    @classmethod
+    def helper(cls, name: str, script: Path, args: list[str], env: dict, logdir: Path) -> "Proc":
+        return cls(name, [sys.executable, str(script), *args], env, logdir)
+
+    def output(self) -> str:
+        self._out.flush()
+        self._err.flush()
+        return self.out_path.read_text() + self.err_path.read_text()
+
+    def wait_for(self, pattern: str, timeout: float = 60.0) -> str:
+        """Block until ``pattern`` (regex) appears in the output; fail on exit or timeout."""
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            text = self.output()
+            m = re.search(pattern, text)
+            if m:
+                return m.group(0)
+            if self.popen.poll() is not None:
+                raise AssertionError(f"{self.name} exited ({self.popen.returncode}) before {pattern!r}:\n{text}")
+            time.sleep(0.05)
+        raise AssertionError(f"{self.name}: no {pattern!r} within {timeout} s:\n{self.output()}")
+
+    def wait(self, timeout: float = 120.0) -> int:
+        try:
+            return self.popen.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.kill()
+            raise AssertionError(f"{self.name} did not finish within {timeout} s:\n{self.output()}") from None
+
+    def interrupt(self, timeout: float = 30.0) -> int:
+        if self.popen.poll() is None:
+            self.popen.send_signal(signal.SIGINT)
+        return self.wait(timeout)
+
+    def kill(self) -> None:
+        if self.popen.poll() is None:
+            self.popen.kill()
+            self.popen.wait()

@@ -1,0 +1,265 @@
+"""Simulator node + recorder as separate processes over real DDS: the bag holds what the offline
+model computes, in both independent readers; lock-step with a stand-in controller reproduces the
+offline run with the same Delta schedule; replay re-sends the recorded sequence."""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import known_delta
+from processes import Proc
+
+from fwuav_sim import simulate_cli
+from fwuav_sim.bag import decoded
+from fwuav_sim.scenario import resolve
+
+HELPERS = Path(__file__).resolve().parent / "helpers"
+S = 100  # substeps per period
+STREAMS = ["/clock", "/fwuav/body_state", "/fwuav/odometry", "/fwuav/wing_state", "/fwuav/diagnostics"]
+
+
+def scenario_file(tmp: Path, periods: int, delta_periods: int = 0) -> Path:
+    doc = yaml.safe_load(resolve("hover_abdomen").read_text())
+    doc["simulation"]["periods"] = periods
+    if delta_periods:
+        doc["delta"] = {"n_s": known_delta.N_S, "periods": [known_delta.knots(p).tolist() for p in range(delta_periods)]}
+    path = tmp / f"scenario_{periods}_{delta_periods}.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def offline(tmp: Path, scenario: Path) -> dict:
+    out = tmp / f"{scenario.stem}.npz"
+    assert simulate_cli.main(argparse.Namespace(scenario=str(scenario), output=str(out), csv=None)) == 0
+    return dict(np.load(out))
+
+
+def record_run(tmp: Path, env: dict, name: str, sim_params: dict, controller: list[str] | None = None,
+               subscribers: int = 1) -> tuple[Path, Proc]:
+    """Recorder, optional stand-in controller, then the simulator; returns the closed bag and the sim."""
+    bag = tmp / name
+    rec = Proc.node(f"{name}_recorder", "fwuav_sim.record_node", {"output": str(bag)}, env, tmp)
+    rec.wait_for("recording to")
+    ctl = None
+    if controller:
+        ctl = Proc.helper(f"{name}_controller", HELPERS / "stand_in_controller.py", controller, env, tmp)
+        ctl.wait_for("ready")
+    sim = Proc.node(f"{name}_sim", "fwuav_sim.sim_node", {"wait_for_subscribers": subscribers, **sim_params}, env, tmp)
+    try:
+        assert sim.wait() == 0, sim.output()
+        if ctl:
+            ctl.wait()
+    finally:
+        for p in (sim, ctl, rec):
+            if p:
+                p.interrupt()
+    assert "closed" in rec.output(), rec.output()
+    return bag, sim
+
+
+def body_states_mcap(bag: Path) -> dict[str, np.ndarray]:
+    rows = [(m.log_time_ns, msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec, msg.time_s,
+             msg.period_index, msg.substep_index, msg.position.x, msg.position.y, msg.position.z, *msg.attitude,
+             msg.velocity.x, msg.velocity.y, msg.velocity.z, msg.angular_velocity.x, msg.angular_velocity.y,
+             msg.angular_velocity.z)
+            for m, msg in decoded(bag, {"/fwuav/body_state"})]
+    a = np.array(rows)
+    return {"log_ns": a[:, 0], "stamp_ns": a[:, 1], "t": a[:, 2], "period": a[:, 3], "substep": a[:, 4],
+            "x": a[:, 5:8], "R": np.swapaxes(a[:, 8:17].reshape(-1, 3, 3), 1, 2), "x_dot": a[:, 17:20],
+            "Omega": a[:, 20:23]}
+
+
+def rosbags_read(bag: Path) -> tuple[dict[str, int], dict[str, list], list]:
+    """(message count per topic, offered QoS per topic, body-state messages) read with rosbags."""
+    from rosbags.highlevel import AnyReader
+
+    with AnyReader([bag]) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        qos = {c.topic: c.ext.offered_qos_profiles for c in reader.connections}
+        body = [reader.deserialize(raw, c.msgtype) for c, _, raw in reader.messages()
+                if c.topic == "/fwuav/body_state"]
+    return counts, qos, body
+
+
+def assert_same_states(got: dict, ref: dict, n: int) -> None:
+    for name in ("x", "R", "x_dot", "Omega"):
+        np.testing.assert_allclose(got[name], ref[name][:n], rtol=0, atol=1e-9, err_msg=name)
+
+
+# --------------------------------------------------------------------------------------------------
+# Open loop, 3 periods
+
+
+@pytest.fixture(scope="module")
+def open_loop(tmp_path_factory, ros_env):
+    tmp = tmp_path_factory.mktemp("open_loop")
+    scenario = scenario_file(tmp, 3)
+    bag, sim = record_run(tmp, ros_env, "open_loop", {"scenario": str(scenario), "periods": 3})
+    return {"bag": bag, "ref": offline(tmp, scenario), "sim": sim.output()}
+
+
+def test_bag_holds_every_substep_of_every_stream(open_loop):
+    counts, _, body = rosbags_read(open_loop["bag"])
+    for topic in STREAMS:
+        assert counts[topic] == 3 * S + 1, topic
+    assert counts["/fwuav/markers"] == 3  # one per period
+    stamps = [m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec for m in body]
+    assert np.all(np.diff(stamps) > 0)
+    assert [(m.period_index, m.substep_index) for m in body][:2] == [(0, 0), (0, 1)]
+    assert (body[-1].period_index, body[-1].substep_index) == (3, 0)
+
+
+def test_recorded_states_equal_offline_simulation(open_loop):
+    got = body_states_mcap(open_loop["bag"])
+    assert len(got["t"]) == 3 * S + 1
+    np.testing.assert_allclose(got["t"], open_loop["ref"]["t"], rtol=0, atol=1e-12)
+    assert_same_states(got, open_loop["ref"], 3 * S + 1)
+
+
+def test_both_readers_agree(open_loop):
+    got = body_states_mcap(open_loop["bag"])
+    _, _, body = rosbags_read(open_loop["bag"])
+    x = np.array([[m.position.x, m.position.y, m.position.z] for m in body])
+    np.testing.assert_array_equal(x, got["x"])
+
+
+def test_recorded_orbit_closes_each_period(open_loop):
+    got = body_states_mcap(open_loop["bag"])
+    for p in range(3):  # the model tests' floors (test_simulation.py), now through DDS and the bag
+        a, b = p * S, (p + 1) * S
+        assert np.linalg.norm(got["x"][b] - got["x"][a]) < 1e-4
+        assert np.linalg.norm(got["x_dot"][b] - got["x_dot"][a]) < 1e-3
+
+
+def test_recorded_streams_carry_the_diagnostics(open_loop):
+    ref = open_loop["ref"]
+    rows = [(msg.torque_right.x, msg.torque_right.y, msg.torque_right.z, msg.power_abdomen)
+            for _, msg in decoded(open_loop["bag"], {"/fwuav/diagnostics"})]
+    a = np.array(rows)
+    np.testing.assert_allclose(a[:, 0:3], ref["tau"][:, 0:3], rtol=1e-9, atol=1e-9 * np.abs(ref["tau"]).max())
+    np.testing.assert_allclose(a[:, 3], ref["power"][:, 2], rtol=1e-9, atol=1e-9 * np.abs(ref["power"]).max())
+    odo = [msg for _, msg in decoded(open_loop["bag"], {"/fwuav/odometry"})]
+    R0 = ref["R"][0]
+    q = odo[0].pose.pose.orientation
+    # R from the quaternion equals the recorded attitude
+    Rq = np.array([[1 - 2 * (q.y**2 + q.z**2), 2 * (q.x * q.y - q.z * q.w), 2 * (q.x * q.z + q.y * q.w)],
+                   [2 * (q.x * q.y + q.z * q.w), 1 - 2 * (q.x**2 + q.z**2), 2 * (q.y * q.z - q.x * q.w)],
+                   [2 * (q.x * q.z - q.y * q.w), 2 * (q.y * q.z + q.x * q.w), 1 - 2 * (q.x**2 + q.y**2)]])
+    np.testing.assert_allclose(Rq, R0, atol=1e-12)
+    v = odo[0].twist.twist.linear
+    np.testing.assert_allclose([v.x, v.y, v.z], R0.T @ ref["x_dot"][0], atol=1e-12)
+
+
+def test_channels_carry_offered_qos_and_full_schemas(open_loop):
+    _, qos, _ = rosbags_read(open_loop["bag"])
+    assert qos["/fwuav/body_state"] and qos["/fwuav/body_state"][0].reliability.name == "RELIABLE"
+    assert qos["/fwuav/markers"][0].durability.name == "TRANSIENT_LOCAL"
+    meta = yaml.safe_load((open_loop["bag"] / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert meta["storage_identifier"] == "mcap" and meta["version"] == 9
+    topics = {t["topic_metadata"]["name"]: t for t in meta["topics_with_message_count"]}
+    assert topics["/fwuav/body_state"]["message_count"] == 3 * S + 1
+    assert topics["/fwuav/body_state"]["topic_metadata"]["type_description_hash"].startswith("RIHS01_")
+    from fwuav_sim.bag import BagReader
+
+    reader = BagReader(open_loop["bag"])
+    definition = reader.topic_list()["/fwuav/body_state"].definition
+    for dep in ("std_msgs/msg/Header", "builtin_interfaces/msg/Time", "geometry_msgs/msg/Vector3"):
+        assert f"MSG: {dep}" in definition
+
+
+def test_open_loop_without_controller_is_announced(open_loop):
+    assert "open loop (Delta = 0)" in open_loop["sim"]
+
+
+# --------------------------------------------------------------------------------------------------
+# Lock-step with a stand-in controller
+
+
+def test_lockstep_applies_each_periods_command(tmp_path, ros_env):
+    periods = 2
+    bag, sim = record_run(tmp_path, ros_env, "lockstep",
+                          {"scenario": "hover_abdomen", "periods": periods, "wait_for_controller_s": 20.0},
+                          controller=["good", str(periods)], subscribers=2)
+    ref = offline(tmp_path, scenario_file(tmp_path, periods, delta_periods=periods))
+    open_ref = offline(tmp_path, scenario_file(tmp_path, periods))
+    got = body_states_mcap(bag)
+    assert len(got["t"]) == periods * S + 1
+    assert_same_states(got, ref, periods * S + 1)
+    assert np.abs(got["x"] - open_ref["x"]).max() > 1e-5  # the commands did change the flight
+    assert "refused" not in sim.output()
+
+
+# --------------------------------------------------------------------------------------------------
+# Bad input and timeouts
+
+
+def test_malformed_commands_are_refused_and_timeout_holds(tmp_path, ros_env):
+    ctl = Proc.helper("bad_controller", HELPERS / "stand_in_controller.py", ["bad", "1"], ros_env, tmp_path)
+    ctl.wait_for("ready")
+    sim = Proc.node("bad_sim", "fwuav_sim.sim_node", {"periods": 1, "wait_for_controller_s": 20.0,
+                                                       "command_timeout_s": 3.0, "on_timeout": "hold"},
+                    ros_env, tmp_path)
+    try:
+        assert sim.wait() == 0
+    finally:
+        ctl.interrupt()
+    log = sim.output()
+    for reason in ("period_index 7: expected 0", "delta: expected 6 x 11 = 66 values, got 60",
+                   "delta: every value must be finite", "delta: |Delta| = 0.9 rad exceeds delta_bound_rad 0.5 rad"):
+        assert f"command refused: {reason}" in log, log
+    assert "period 0: no command within 3 s: flying Delta = 0 (on_timeout = hold)" in log
+
+
+def test_silent_controller_stops_the_run_on_timeout(tmp_path, ros_env):
+    ctl = Proc.helper("silent_controller", HELPERS / "stand_in_controller.py", ["silent", "1"], ros_env, tmp_path)
+    ctl.wait_for("ready")
+    sim = Proc.node("silent_sim", "fwuav_sim.sim_node", {"periods": 2, "wait_for_controller_s": 20.0,
+                                                          "command_timeout_s": 1.0, "on_timeout": "stop"},
+                    ros_env, tmp_path)
+    try:
+        assert sim.wait() == 3
+    finally:
+        ctl.interrupt()
+    assert "period 0: no command within 1 s: stopping (on_timeout = stop)" in sim.output()
+
+
+def test_missing_controller_triggers_the_timeout_behaviour(tmp_path, ros_env):
+    sim = Proc.node("lonely_sim", "fwuav_sim.sim_node", {"periods": 1, "wait_for_controller_s": 1.0,
+                                                          "on_timeout": "stop"}, ros_env, tmp_path)
+    assert sim.wait() == 3
+    assert "no controller publishing on /fwuav/command after 1 s: stopping" in sim.output()
+
+
+@pytest.mark.parametrize("param, value, message", [
+    ("periods", -1, "periods: out of range"),
+    ("on_timeout", "never", "on_timeout: must be one of hold, stop"),
+    ("scenario", "no_such_scenario", "no_such_scenario: no such file or shipped scenario"),
+    ("delta_bound_rad", 2.0, "delta_bound_rad: out of range [0, 1.5]"),
+])
+def test_invalid_parameters_are_refused_by_name(tmp_path, ros_env, param, value, message):
+    sim = Proc.node("invalid_sim", "fwuav_sim.sim_node", {param: value}, ros_env, tmp_path)
+    assert sim.wait() == 2
+    assert message in sim.output()
+
+
+# --------------------------------------------------------------------------------------------------
+# Replay
+
+
+def test_replay_sends_the_recorded_sequence(open_loop, tmp_path, ros_env):
+    n = 3 * S + 1
+    listener = Proc.helper("listener", HELPERS / "state_listener.py", [str(n), "60"], ros_env, tmp_path)
+    listener.wait_for("ready")
+    replay = Proc.node("replay", "fwuav_sim.replay_node", {"bag": str(open_loop["bag"]), "rate": 0.0,
+                                                            "wait_for_subscribers": 1}, ros_env, tmp_path)
+    assert replay.wait() == 0, replay.output()
+    assert listener.wait() == 0, listener.output()
+    got = json.loads(listener.output().strip().splitlines()[-1])
+    rec = body_states_mcap(open_loop["bag"])
+    assert [g[0] for g in got] == rec["stamp_ns"].astype(int).tolist()
+    assert [g[1] for g in got] == rec["t"].tolist()
