@@ -263,3 +263,26 @@ def test_replay_sends_the_recorded_sequence(open_loop, tmp_path, ros_env):
     rec = body_states_mcap(open_loop["bag"])
     assert [g[0] for g in got] == rec["stamp_ns"].astype(int).tolist()
     assert [g[1] for g in got] == rec["t"].tolist()
+
+
+# --------------------------------------------------------------------------------------------------
+# Figures
+
+
+def test_plot_draws_both_figures_from_the_bag_alone(open_loop, tmp_path, ros_env):
+    import subprocess
+
+    root = Path(__file__).resolve().parent.parent
+    out = tmp_path / "figs"
+    run = subprocess.run([str(root / "fwuav"), "plot", str(open_loop["bag"]), "-o", str(out)], env=ros_env,
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert f"{3 * S + 1} body states" in run.stdout
+    for name in ("fig2_flight", "fig3_energy"):
+        assert (out / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg2 = (out / "fig2_flight.svg").read_text()
+    for unit in ("position [mm]", "velocity [m/s]", "[deg]", "[rad/s]", "t [ms]"):
+        assert unit in svg2, unit
+    svg3 = (out / "fig3_energy.svg").read_text()
+    for unit in ("energy E [mJ]", "joint power [mW]", "torque magnitude"):
+        assert unit in svg3, unit

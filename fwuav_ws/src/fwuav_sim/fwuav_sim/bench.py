@@ -36,7 +36,7 @@ def machine() -> str:
     return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, numpy {np.__version__}"
 
 
-def main(args) -> int:
+def model_section(args) -> None:
     sc = load_scenario("hover_abdomen")
     model = make_model("paper")
     T = float(sc.kinematics.T)
@@ -52,4 +52,44 @@ def main(args) -> int:
         reps = args.repeats if backend == "numba" or B == 1 else max(1, args.repeats // 3)
         wall = _time_period(model, kin, s0, 100, reps, backend)
         print(f"{label:<32}{wall:>16.4f}{B * T / wall:>17.2f}x", flush=True)
+
+
+def node_section(args) -> None:
+    """Sim node + recorder as processes: time per period with every topic published and recorded,
+    then the recorder's memory over a long recording."""
+    import tempfile
+    from pathlib import Path
+
+    from .bench_node import recorder_memory, run_recorded
+
+    T = float(load_scenario("hover_abdomen").kinematics.T)
+    n = args.node_periods
+    print(f"\nsim_node (lock-step, no controller: open loop at full speed) + record_node, {n} periods, "
+          "100 substeps, every topic published and recorded")
+    print(f"{'run':<32}{'s/period':>16}{'real-time factor':>18}  recorded")
+    walls = []
+    with tempfile.TemporaryDirectory(prefix="fwuav-bench-") as tmp:
+        for k in range(args.node_repeats):
+            r = run_recorded(n, Path(tmp), f"run{k}")
+            walls.append(r["wall_per_period_s"])
+            status = "all" if r["complete"] else f"INCOMPLETE {r['recorded']} (expected {r['expected']})"
+            print(f"{f'run {k + 1}':<32}{walls[-1]:>16.4f}{T / walls[-1]:>17.2f}x  {status}", flush=True)
+        med = float(np.median(walls))
+        print(f"{'median':<32}{med:>16.4f}{T / med:>17.2f}x")
+        if args.memory_periods:
+            loops = max(1, args.memory_periods // n)
+            print(f"\nrecord_node memory: the {n}-period bag replayed {loops} times at 1x "
+                  f"({loops * n} periods of messages), VmRSS sampled every second")
+            m = recorder_memory(r["bag"], loops, Path(tmp))
+            rss = m["rss"]
+            for f in (0.1, 0.25, 0.5, 0.75, 1.0):
+                i = min(len(rss) - 1, int(f * (len(rss) - 1)))
+                print(f"  {rss[i][0]:>9d} messages recorded: {rss[i][1]:7.1f} MiB")
+            print(f"  sent {m['sent']}, recorded {m['recorded']}")
+
+
+def main(args) -> int:
+    sections = {"model": model_section, "node": node_section}
+    for name in args.only or list(sections):
+        sections[name](args)
     return 0

@@ -27,6 +27,7 @@ PARAMS = [
     Param("bag", "", "bag directory (or .mcap file) to replay"),
     Param("rate", 1.0, "replay speed, multiple of recorded time; 0 = as fast as possible", (0.0, 1e6)),
     Param("topics", [""], "topics to replay; empty = all"),
+    Param("loop", 1, "replay the bag this many times", (1, 1_000_000)),
     Param("wait_for_subscribers", 0, "before the first message, wait for this many subscribers on any replayed "
           "topic", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
@@ -49,7 +50,7 @@ class ReplayNode(Node):
         if not v["bag"]:
             raise ParameterError("bag: the bag directory is required")
         self.reader = BagReader(v["bag"])
-        self.rate = v["rate"]
+        self.rate, self.loops = v["rate"], v["loop"]
         recorded = self.reader.topic_list()
         wanted = [t for t in v["topics"] if t]
         unknown = [t for t in wanted if t not in recorded]
@@ -71,12 +72,9 @@ class ReplayNode(Node):
     def _subscribers(self) -> int:
         return max(p.get_subscription_count() for p in self.pubs.values())
 
-    def run(self, stop) -> int:
-        if self.wait_subscribers:
-            self._spin_for(self.startup_timeout_s, lambda: self._subscribers() >= self.wait_subscribers, stop)
-            self._spin_for(0.2, stop=stop)
-        wall0 = t0 = None
-        last_clock, n = None, 0
+    def _play_once(self, stop) -> int:
+        wall0 = t0 = last_clock = None
+        n = 0
         for m in self.reader.messages(self.selected):
             if stop.requested:
                 break
@@ -91,6 +89,15 @@ class ReplayNode(Node):
                 last_clock = m.log_time_ns
             self.pubs[m.topic].publish(m.data)  # serialized CDR, republished as is
             n += 1
+        return n
+
+    def run(self, stop) -> int:
+        if self.wait_subscribers:
+            self._spin_for(self.startup_timeout_s, lambda: self._subscribers() >= self.wait_subscribers, stop)
+            self._spin_for(0.2, stop=stop)
+        n = 0
+        for _ in range(self.loops):
+            n += self._play_once(stop)
         if self.reader.truncated:
             self.get_logger().warning(f"{self.reader.path}: the file ends inside a record (a recording cut short); "
                                       "replayed everything before it")

@@ -54,62 +54,93 @@ def _v3(a) -> Vector3:
     return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
+
+def _set3(v: Vector3 | Point, a) -> None:
+    v.x, v.y, v.z = a
+
+
 class SampleMessages:
-    """Builds the per-substep messages of one PeriodSamples row; ``row`` indexes its rows."""
+    """The per-substep messages of one PeriodSamples, built by row.
+
+    One message object per type is filled in place for each row: publish() serializes at once, so
+    reuse is safe, and it avoids building every nested default message anew (the hot path of the
+    simulator node: five messages per substep). Arrays are turned into lists once per period.
+    """
 
     def __init__(self, samples, substeps_per_period: int) -> None:
         self.s = samples
         self.S = substeps_per_period
-        self.R_flat = np.swapaxes(samples.state.R, -1, -2).reshape(-1, 9)  # column-major
-        self.v_body = np.einsum("nji,nj->ni", samples.state.R, samples.state.x_dot)  # R^T x_dot
-        self.q = quaternion_xyzw(samples.state.R)
+        st, d = samples.state, samples.diagnostics
+        self.t = samples.t.tolist()
+        self.stamps = [stamp(t) for t in self.t]
+        self.x, self.x_dot, self.Omega = st.x.tolist(), st.x_dot.tolist(), st.Omega.tolist()
+        self.R_flat = np.swapaxes(st.R, -1, -2).reshape(-1, 9).tolist()  # column-major
+        self.v_body = np.einsum("nji,nj->ni", st.R, st.x_dot).tolist()  # R^T x_dot
+        self.q = quaternion_xyzw(st.R).tolist()
+        self.d = {k: np.asarray(v).tolist() for k, v in d.items()}
+        self._clock = Clock()
+        self._body = BodyState(substeps_per_period=self.S)
+        self._body.header.frame_id = INERTIAL_FRAME
+        self._odom = Odometry(child_frame_id=BODY_FRAME)
+        self._odom.header.frame_id = INERTIAL_FRAME
+        self._wing = WingState()
+        self._wing.header.frame_id = BODY_FRAME
+        self._diag = Diagnostics()
+        self._diag.header.frame_id = BODY_FRAME
 
     def indices(self, row: int) -> tuple[int, int]:
         """(period_index, substep_index) of a row; row S is substep 0 of the next period."""
         return (self.s.period_index, row) if row < self.S else (self.s.period_index + 1, 0)
 
-    def header(self, row: int, frame: str) -> Header:
-        return Header(stamp=stamp(float(self.s.t[row])), frame_id=frame)
-
     def clock(self, row: int) -> Clock:
-        return Clock(clock=stamp(float(self.s.t[row])))
+        self._clock.clock = self.stamps[row]
+        return self._clock
 
     def body_state(self, row: int) -> BodyState:
-        st, (p, k) = self.s.state, self.indices(row)
-        return BodyState(header=self.header(row, INERTIAL_FRAME), time_s=float(self.s.t[row]), period_index=p,
-                         substep_index=k, substeps_per_period=self.S, position=_v3(st.x[row]),
-                         attitude=self.R_flat[row].tolist(), velocity=_v3(st.x_dot[row]),
-                         angular_velocity=_v3(st.Omega[row]), energy=float(self.s.diagnostics["E"][row]))
+        m = self._body
+        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
+        m.period_index, m.substep_index = self.indices(row)
+        _set3(m.position, self.x[row])
+        m.attitude = self.R_flat[row]
+        _set3(m.velocity, self.x_dot[row])
+        _set3(m.angular_velocity, self.Omega[row])
+        m.energy = self.d["E"][row]
+        return m
 
     def odometry(self, row: int) -> Odometry:
         """Pose of the body in I; twist in the body frame (child frame), as nav_msgs specifies."""
-        st = self.s.state
-        msg = Odometry(header=self.header(row, INERTIAL_FRAME), child_frame_id=BODY_FRAME)
-        msg.pose.pose.position = Point(x=float(st.x[row, 0]), y=float(st.x[row, 1]), z=float(st.x[row, 2]))
-        q = self.q[row]
-        msg.pose.pose.orientation.x, msg.pose.pose.orientation.y = float(q[0]), float(q[1])
-        msg.pose.pose.orientation.z, msg.pose.pose.orientation.w = float(q[2]), float(q[3])
-        msg.twist.twist.linear = _v3(self.v_body[row])
-        msg.twist.twist.angular = _v3(st.Omega[row])
-        return msg
+        m = self._odom
+        m.header.stamp = self.stamps[row]
+        _set3(m.pose.pose.position, self.x[row])
+        o = m.pose.pose.orientation
+        o.x, o.y, o.z, o.w = self.q[row]
+        _set3(m.twist.twist.linear, self.v_body[row])
+        _set3(m.twist.twist.angular, self.Omega[row])
+        return m
 
     def wing_state(self, row: int) -> WingState:
-        d, (p, k) = self.s.diagnostics, self.indices(row)
-        eR, eL = d["euler_R"][row], d["euler_L"][row]
-        return WingState(header=self.header(row, BODY_FRAME), time_s=float(self.s.t[row]), period_index=p,
-                         substep_index=k, phi_r=float(eR[0]), theta_r=float(eR[1]), psi_r=float(eR[2]),
-                         phi_l=float(eL[0]), theta_l=float(eL[1]), psi_l=float(eL[2]),
-                         theta_a=float(d["theta_A"][row]))
+        m, d = self._wing, self.d
+        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
+        m.period_index, m.substep_index = self.indices(row)
+        m.phi_r, m.theta_r, m.psi_r = d["euler_R"][row]
+        m.phi_l, m.theta_l, m.psi_l = d["euler_L"][row]
+        m.theta_a = d["theta_A"][row]
+        return m
 
     def diagnostics(self, row: int) -> Diagnostics:
-        d, (p, k) = self.s.diagnostics, self.indices(row)
-        tau, power = d["tau"][row], d["power"][row]
-        return Diagnostics(header=self.header(row, BODY_FRAME), time_s=float(self.s.t[row]), period_index=p,
-                           substep_index=k, torque_right=_v3(tau[0:3]), torque_left=_v3(tau[3:6]),
-                           torque_abdomen=_v3(tau[6:9]), power_right=float(power[0]),
-                           power_left=float(power[1]), power_abdomen=float(power[2]),
-                           aero_force_right=_v3(d["F_R"][row]), aero_force_left=_v3(d["F_L"][row]),
-                           aero_moment_right=_v3(d["M_R"][row]), aero_moment_left=_v3(d["M_L"][row]))
+        m, d = self._diag, self.d
+        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
+        m.period_index, m.substep_index = self.indices(row)
+        tau = d["tau"][row]
+        _set3(m.torque_right, tau[0:3])
+        _set3(m.torque_left, tau[3:6])
+        _set3(m.torque_abdomen, tau[6:9])
+        m.power_right, m.power_left, m.power_abdomen = d["power"][row]
+        _set3(m.aero_force_right, d["F_R"][row])
+        _set3(m.aero_force_left, d["F_L"][row])
+        _set3(m.aero_moment_right, d["M_R"][row])
+        _set3(m.aero_moment_left, d["M_L"][row])
+        return m
 
 
 def command_message(period_index: int, start_time_s: float, T_s: float, knots: np.ndarray,

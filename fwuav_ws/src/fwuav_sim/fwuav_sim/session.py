@@ -129,6 +129,13 @@ class Session:
         self.state = scenario.state0
         self.period_index = 0
 
+    def warm_up(self) -> None:
+        """Load the compiled kernel (numba cache) with a throw-away step, so that the first period
+        flown costs what every other does."""
+        sc = self.scenario
+        simulate(sc.model, sc.kinematics, sc.state0, 1.0 / self.settings.substeps_per_period,
+                 self.settings.substeps_per_period, envelope=sc.envelope, diagnostics=True)
+
     @property
     def period_start_s(self) -> float:
         return self.period_index * self.T_s

@@ -56,6 +56,7 @@ class SimNode(Node):
         if values["variant"]:
             scenario = _with_variant(scenario, values["variant"])
         self.session = Session(scenario, self.settings)
+        self.session.warm_up()
         self.dims = body_dimensions()
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()

@@ -1,0 +1,97 @@
+"""The simulator workspace without ROS: settings validation, command checks, period-by-period flight."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fwuav_sim.model.kinematics import DeltaSchedule
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.session import CommandError, Session, SimSettings, check_command, settings_from
+
+N_S = 10
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("substeps_per_period", 0, "substeps_per_period: must be an integer in [1, 100000], got 0"),
+    ("substeps_per_period", 2.5, "substeps_per_period: must be an integer in [1, 100000], got 2.5"),
+    ("periods", -1, "periods: must be an integer in [0, 1e+07], got -1"),
+    ("real_time_factor", -0.5, "real_time_factor: must be a number in [0, 1000], got -0.5"),
+    ("command_timeout_s", 0.0, "command_timeout_s: must be a number in [0.001, 86400], got 0.0"),
+    ("on_timeout", "retry", "on_timeout: must be one of hold, stop, got 'retry'"),
+    ("lockstep", "yes", "lockstep: must be true or false, got 'yes'"),
+    ("delta_bound_rad", 3.0, "delta_bound_rad: must be a number in [0, 1.5], got 3.0"),
+])
+def test_invalid_settings_name_the_field_and_range(field, value, message):
+    with pytest.raises(ParameterError) as exc:
+        SimSettings(**{field: value})
+    assert str(exc.value) == message
+
+
+def test_unknown_setting_is_refused():
+    with pytest.raises(ParameterError, match="substep_per_period: unknown setting"):
+        settings_from({"substep_per_period": 100})
+
+
+def _knots(scale: float = 0.01) -> np.ndarray:
+    k = np.zeros((6, N_S + 1))
+    k[:, 1:-1] = scale * np.arange(1, 7)[:, None] * np.sin(np.linspace(0, np.pi, N_S + 1)[1:-1])
+    return k
+
+
+def _check(period=3, start=None, times=None, delta=None, settings=SimSettings()):
+    T = 0.085
+    start = 3 * T if start is None else start
+    times = start + np.arange(N_S + 1) * T / N_S if times is None else times
+    delta = _knots().reshape(-1) if delta is None else delta
+    return check_command(period, start, times, delta, 3, 3 * T, T, settings)
+
+
+def test_valid_command_gives_its_knots():
+    np.testing.assert_array_equal(_check(), _knots())
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"period": 4}, "period_index 4: expected 3"),
+    ({"start": 0.2}, "start_time_s 0.2: period 3 starts at"),
+    ({"times": np.linspace(0.255, 0.34, 5)}, "knot_times_s: expected 11 times"),
+    ({"delta": np.zeros(65)}, "delta: expected 6 x 11 = 66 values, got 65"),
+    ({"delta": np.full(66, np.nan)}, "delta: every value must be finite"),
+    ({"delta": _knots(0.2).reshape(-1)}, "delta: |Delta| = 1.2 rad exceeds delta_bound_rad 0.5 rad"),
+    ({"delta": np.full(66, 0.01)}, "delta: must be 0 at both period boundaries"),
+])
+def test_malformed_commands_are_refused_with_the_reason(kwargs, message):
+    with pytest.raises(CommandError) as exc:
+        _check(**kwargs)
+    assert str(exc.value).startswith(message)
+
+
+def test_periods_flown_one_by_one_equal_one_offline_run(hover_abdomen):
+    """The session's split into periods (with a different Delta each period) reproduces one
+    simulate() call over both periods with the concatenated schedule."""
+    sc = hover_abdomen
+    session = Session(sc, SimSettings())
+    k0, k1 = _knots(0.003), -_knots(0.004)  # up to 0.024 rad: larger Delta tumble the body in 2 periods
+    a = session.fly_period(k0)
+    b = session.fly_period(k1)
+    assert a.status is None and b.status is None
+    T = float(sc.kinematics.T)
+    joined = np.concatenate([k0[:, :-1], k1], axis=1)[None]
+    ref = simulate(sc.model, sc.kinematics, sc.state0, 2, 100, delta=DeltaSchedule(joined, 0.0, T / N_S))
+    x = np.concatenate([a.state.x[:-1], b.state.x])
+    np.testing.assert_allclose(x, ref.x[0], rtol=0, atol=1e-13)
+    np.testing.assert_allclose(b.state.Omega, ref.Omega[0, 100:], rtol=0, atol=1e-10)
+    assert (a.period_index, b.period_index, session.period_index) == (0, 1, 2)
+    np.testing.assert_allclose(b.t[0], T, rtol=1e-15)
+
+
+def test_divergent_period_is_reported_and_not_advanced(hover_abdomen):
+    from dataclasses import replace
+
+    from fwuav_sim.model.simulate import Envelope
+
+    sc = replace(hover_abdomen, envelope=Envelope(max_speed=0.26))  # |x_dot| reaches 0.29 m/s in period 0
+    session = Session(sc, SimSettings())
+    out = session.fly_period(None)
+    assert out.status is not None and "exceeds max_speed 0.26 m/s" in out.status
+    assert out.n_valid < 101 and session.period_index == 0
