@@ -35,3 +35,19 @@ def test_message_package_generates_python_types():
     from fwuav_msgs import msg
 
     assert msg.WingKinematicsCommand.N_PARAMS == 6
+
+
+@pytest.mark.parametrize("executable", ["sim_node", "record_node", "replay_node"])
+def test_node_executables_are_where_ros2_run_looks(executable, ros_env):
+    """`ros2 run fwuav_sim <executable>` runs <prefix>/lib/fwuav_sim/<executable>."""
+    import os
+    import subprocess
+
+    from ament_index_python.packages import get_package_prefix
+
+    path = Path(get_package_prefix("fwuav_sim")) / "lib" / "fwuav_sim" / executable
+    assert path.exists() and os.access(path, os.X_OK)
+    # sim_node refuses periods = -5; record_node and replay_node refuse to run without output / bag
+    run = subprocess.run([str(path), "--ros-args", "-p", "periods:=-5"], capture_output=True, text=True, timeout=120,
+                         env=ros_env)
+    assert run.returncode == 2 and "invalid parameter" in run.stderr, run.stderr  # it started, checked its input

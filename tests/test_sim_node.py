@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -286,3 +288,23 @@ def test_plot_draws_both_figures_from_the_bag_alone(open_loop, tmp_path, ros_env
     svg3 = (out / "fig3_energy.svg").read_text()
     for unit in ("energy E [mJ]", "joint power [mW]", "torque magnitude"):
         assert unit in svg3, unit
+
+
+def test_parameters_load_from_a_params_file(tmp_path, ros_env):
+    params = tmp_path / "sim.yaml"
+    params.write_text(yaml.safe_dump({"fwuav_sim": {"ros__parameters": {
+        "periods": 3, "lockstep": False, "real_time_factor": 1.0, "scenario": "hover_no_abdomen"}}}))
+    sim = Proc("params_sim", [sys.executable, "-m", "fwuav_sim.sim_node", "--ros-args", "--params-file", str(params)],
+               ros_env, tmp_path)
+    assert sim.wait() == 0, sim.output()
+    done = re.search(r"done: 3 periods, t = 0\.\d+ s, in ([0-9.]+) s wall", sim.output())
+    assert done, sim.output()
+    T = 1.0 / yaml.safe_load(resolve("hover_no_abdomen").read_text())["kinematics"]["f"]
+    assert float(done.group(1)) >= 0.95 * 3 * T  # free-running at 1x: paced by the wall clock
+
+
+def test_replay_refuses_a_topic_not_in_the_bag(open_loop, tmp_path, ros_env):
+    replay = Proc.node("bad_replay", "fwuav_sim.replay_node", {"bag": str(open_loop["bag"]), "topics": ["/nope"]},
+                       ros_env, tmp_path)
+    assert replay.wait() == 2
+    assert "topics: /nope is not in the bag" in replay.output()
