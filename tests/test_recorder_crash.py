@@ -80,3 +80,22 @@ def test_at_most_the_last_chunk_is_lost(crashed):
     cutoff = crashed["t_kill_ns"] - int((CHUNK_S + DELIVERY_MARGIN_S) * 1e9)
     before = [d for t, log, d in witness if t == "/fwuav/body_state" and log < cutoff]
     assert len(body_v) >= len(before) > 0
+
+
+def test_sigterm_closes_the_bag_with_its_summary(tmp_path, ros_env):
+    import signal
+
+    from mcap.reader import make_reader
+
+    bag = tmp_path / "term"
+    rec = Proc.node("term_recorder", "fwuav_sim.record_node", {"output": str(bag)}, ros_env, tmp_path)
+    rec.wait_for("recording to")
+    sim = Proc.node("term_sim", "fwuav_sim.sim_node", {"periods": 1, "wait_for_subscribers": 1}, ros_env, tmp_path)
+    assert sim.wait() == 0
+    rec.popen.send_signal(signal.SIGTERM)
+    assert rec.wait() == 0
+    with open(mcap_file(bag), "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None and summary.statistics.channel_message_counts
+    body = next(c.id for c in summary.channels.values() if c.topic == "/fwuav/body_state")
+    assert summary.statistics.channel_message_counts[body] == 101
