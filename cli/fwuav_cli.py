@@ -66,7 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("shell", help="an interactive shell with the workspace sourced")
     p.set_defaults(func=cmd_shell)
 
-    from_modules = [_simulate_parser, _sim_parser, _record_parser, _replay_parser, _plot_parser, _bench_parser]
+    from_modules = [_demo_parser, _mpc_parser, _simulate_parser, _sim_parser, _record_parser, _replay_parser, _plot_parser, _bench_parser]
     for add in from_modules:
         add(sub)
     return parser
@@ -97,6 +97,26 @@ def _bench_parser(sub: argparse._SubParsersAction) -> None:
 def _ros_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ros-args", nargs=argparse.REMAINDER, default=[], dest="ros_args", metavar="ARG",
                    help="everything after this goes to the node as ROS arguments (e.g. -p name:=value)")
+
+
+def _demo_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("demo", help="the paper's closed loop: sim + MPC + recorder, figures and a summary",
+                       description="Flies the paper's initial state with MPC in lock-step and without control; "
+                                   "writes the bag, the Fig. 4 figures and summary.json into runs/<timestamp>/.")
+    p.add_argument("--periods", type=int, default=3, help="flapping periods to fly (default 3)")
+    p.add_argument("--time-budget", type=float, default=10.0, help="wall-time budget of one MPC solve [s]")
+    p.add_argument("-o", "--output", help="output directory (default runs/<UTC timestamp>)")
+    p.set_defaults(func=lambda a: _run("fwuav_mpc.demo", a))
+
+
+def _mpc_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("mpc", help="run the MPC node (answers each period boundary of the simulator)")
+    p.add_argument("--time-budget", type=float, help="wall-time budget of one solve [s] (default 10)")
+    p.add_argument("--periods", type=int, help="answer only periods 0 .. N-1 (default: all)")
+    p.add_argument("--params-file", help="ROS parameter YAML file for the node")
+    _ros_args(p)
+    p.set_defaults(func=lambda a: _node("fwuav_mpc.mpc_node", a, {
+        "time_budget_s": a.time_budget, "periods": a.periods}))
 
 
 def _sim_parser(sub: argparse._SubParsersAction) -> None:

@@ -17,5 +17,5 @@ setup(
     description="Model-predictive controller of the fwuav flapping-wing UAV.",
     license="BSD-3-Clause",
     tests_require=["pytest"],
-    entry_points={"console_scripts": []},
+    entry_points={"console_scripts": ["mpc_node = fwuav_mpc.mpc_node:main"]},
 )

@@ -5,41 +5,18 @@ from __future__ import annotations
 
 import os
 import re
-import signal
-import subprocess
-import sys
-import tempfile
 import time
 from pathlib import Path
 
 import yaml
 
+from .launch import NodeProcess, loopback_env
+
 DONE = re.compile(r"done: (\d+) periods, .* in ([0-9.]+) s wall")
 
 
 def _env() -> dict:
-    env = dict(os.environ)
-    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"  # never leave this host
-    env["ROS_DOMAIN_ID"] = str(221 + os.getpid() % 10)  # apart from the tests' 120-219
-    return env
-
-
-def _node(module: str, params: dict, env: dict, log: Path) -> subprocess.Popen:
-    argv = [sys.executable, "-m", module, "--ros-args"]
-    for k, v in params.items():
-        argv += ["-p", f"{k}:={str(v).lower() if isinstance(v, bool) else v}"]
-    return subprocess.Popen(argv, env=env, stdout=open(log, "w"), stderr=subprocess.STDOUT)
-
-
-def _wait_line(log: Path, pattern: str, proc: subprocess.Popen, timeout: float = 120.0) -> None:
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if pattern in log.read_text():
-            return
-        if proc.poll() is not None:
-            raise RuntimeError(f"{proc.args[2]} exited: {log.read_text()}")
-        time.sleep(0.05)
-    raise RuntimeError(f"timeout waiting for {pattern!r} in {log}")
+    return loopback_env(221 + os.getpid() % 10)  # apart from the tests' domains 120-219
 
 
 def _rss_mib(pid: int) -> float:
@@ -59,16 +36,16 @@ def run_recorded(periods: int, tmp: Path, name: str = "bag") -> dict:
     Returns the wall time per period [s] logged by the sim node, the messages recorded and the
     expected counts, and the bag's path."""
     env = _env()
-    rec = _node("fwuav_sim.record_node", {"output": str(tmp / name)}, env, tmp / f"{name}-rec.log")
-    _wait_line(tmp / f"{name}-rec.log", "recording to", rec)
-    sim = _node("fwuav_sim.sim_node", {"periods": periods, "wait_for_subscribers": 1}, env, tmp / f"{name}-sim.log")
-    sim.wait()
-    rec.send_signal(signal.SIGINT)
-    rec.wait(timeout=60)
-    text = (tmp / f"{name}-sim.log").read_text()
+    rec = NodeProcess("fwuav_sim.record_node", {"output": str(tmp / name)}, env, tmp / f"{name}-rec.log")
+    rec.wait_for("recording to")
+    sim = NodeProcess("fwuav_sim.sim_node", {"periods": periods, "wait_for_subscribers": 1}, env,
+                      tmp / f"{name}-sim.log")
+    rc = sim.popen.wait()
+    rec.stop()
+    text = sim.text()
     m = DONE.search(text)
-    if sim.returncode != 0 or not m:
-        raise RuntimeError(f"sim_node failed ({sim.returncode}):\n{text}")
+    if rc != 0 or not m:
+        raise RuntimeError(f"sim_node failed ({rc}):\n{text}")
     got = _recorded_counts(tmp / name)
     expected = {"/fwuav/body_state": periods * 100 + 1, "/fwuav/markers": periods}
     return {"wall_per_period_s": float(m.group(2)) / int(m.group(1)), "recorded": got, "expected": expected,
@@ -79,18 +56,18 @@ def recorder_memory(source_bag: Path, loops: int, tmp: Path, rate: float = 1.0) 
     """Replay ``source_bag`` ``loops`` times at ``rate`` into a fresh recorder, sampling the
     recorder's resident memory; returns [(messages recorded so far, MiB)], sent and recorded counts."""
     env = _env()
-    rec = _node("fwuav_sim.record_node", {"output": str(tmp / "long")}, env, tmp / "long-rec.log")
-    _wait_line(tmp / "long-rec.log", "recording to", rec)
-    rep = _node("fwuav_sim.replay_node", {"bag": str(source_bag), "loop": loops, "rate": rate,
-                                          "wait_for_subscribers": 1}, env, tmp / "long-rep.log")
+    rec = NodeProcess("fwuav_sim.record_node", {"output": str(tmp / "long")}, env, tmp / "long-rec.log")
+    rec.wait_for("recording to")
+    rep = NodeProcess("fwuav_sim.replay_node", {"bag": str(source_bag), "loop": loops, "rate": rate,
+                                                "wait_for_subscribers": 1}, env, tmp / "long-rep.log")
     samples = []
-    while rep.poll() is None:
+    while rep.running():
         time.sleep(1.0)
         meta = tmp / "long" / "metadata.yaml"
         n = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]["message_count"] if meta.exists() else 0
-        samples.append((n, _rss_mib(rec.pid)))
+        samples.append((n, _rss_mib(rec.popen.pid)))
     time.sleep(1.0)
-    rec.send_signal(signal.SIGINT)
-    rec.wait(timeout=60)
+    rep.stop()
+    rec.stop()
     sent = loops * sum(_recorded_counts(source_bag).values())
     return {"rss": samples, "sent": sent, "recorded": sum(_recorded_counts(tmp / "long").values())}

@@ -1,0 +1,154 @@
+"""``./fwuav demo [--periods N]``: the paper's closed-loop result, end to end.
+
+Starts the recorder, the MPC node and the simulator as separate processes (DDS on loopback),
+flies the paper's initial state in lock-step for N periods, flies the same state without control
+(offline, the same flight model), and writes into ``runs/<timestamp>/``: the bag, the Fig. 4
+figures (errors controlled vs uncontrolled, the Delta inputs), ``summary.json`` and the logs; a
+summary table goes to stdout.
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from fwuav_sim.bag import decoded
+from fwuav_sim.launch import NodeProcess, loopback_env
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.plot import load_series
+from fwuav_sim.scenario import load_scenario
+
+from .problem import W_X
+
+INITIAL, REFERENCE = "paper_initial", "hover_abdomen"
+
+
+def _domain() -> int | None:
+    return None if os.environ.get("ROS_DOMAIN_ID") else 30 + os.getpid() % 60
+
+
+def fly_closed_loop(out: Path, periods: int, mpc_params: dict) -> dict:
+    """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes."""
+    env = loopback_env(_domain())
+    logs = out / "logs"
+    logs.mkdir(parents=True)
+    rec = NodeProcess("fwuav_sim.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
+    mpc = NodeProcess("fwuav_mpc.mpc_node", {"periods": periods, **mpc_params}, env, logs / "mpc.log")
+    procs = [rec, mpc]
+    try:
+        rec.wait_for("recording to")
+        mpc.wait_for("mpc ready")
+        budget = float(mpc_params.get("time_budget_s", 10.0))
+        sim = NodeProcess("fwuav_sim.sim_node", {
+            "scenario": INITIAL, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
+            "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold"},
+            env, logs / "sim.log")
+        procs.append(sim)
+        shown, progress = 0, None
+        tty = sys.stdout.isatty()
+        while sim.running():
+            lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
+            for ln in lines[shown:]:
+                print(("\r" if tty else "") + f"  {ln}", flush=True)
+            shown = len(lines)
+            now = f"  period {shown + 1}/{periods}: solving, then flying ..."
+            if shown < periods and now != progress:
+                print(now, end="\r" if tty else "\n", flush=True)
+                progress = now
+            time.sleep(0.25)
+        sim_rc = sim.popen.wait()
+    finally:
+        for p in reversed(procs):
+            p.stop()
+    mpc_lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
+    for ln in mpc_lines[shown:]:
+        print(f"  {ln}")
+    return {"sim_rc": sim_rc, "sim_log": (logs / "sim.log").read_text()}
+
+
+def reference_rows(S: int) -> np.ndarray:
+    """The hover orbit as 18-vectors at every substep of one period, (S, 18); row k = t mod T."""
+    orbit = load_scenario(REFERENCE)
+    tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S)
+    X = np.concatenate([tr.x[0], np.swapaxes(tr.R[0], -1, -2).reshape(-1, 9), tr.x_dot[0], tr.Omega[0]], 1)
+    return X[:S]
+
+
+def states18(x, R, x_dot, Omega) -> np.ndarray:
+    return np.concatenate([x, np.swapaxes(R, -1, -2).reshape(-1, 9), x_dot, Omega], 1)
+
+
+def commands_and_status(bag: Path) -> tuple[list, list]:
+    cmds = [msg for _, msg in decoded(bag, {"/fwuav/command"})]
+    status = [msg for _, msg in decoded(bag, {"/fwuav/controller_status"})]
+    return cmds, status
+
+
+def main(args) -> int:
+    periods = int(args.periods)
+    if periods < 1:
+        print("fwuav demo: --periods must be >= 1", file=sys.stderr)
+        return 2
+    stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
+    out = Path(args.output or Path.cwd() / "runs" / stamp)
+    out.mkdir(parents=True, exist_ok=False)
+    print(f"fwuav demo: {periods} periods from the paper's initial state, MPC in lock-step; output {out}", flush=True)
+    mpc_params = {"time_budget_s": args.time_budget}
+    t0 = time.perf_counter()
+    run = fly_closed_loop(out, periods, mpc_params)
+    wall = time.perf_counter() - t0
+    if run["sim_rc"] != 0:
+        print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
+    ctrl = load_series(out / "bag")
+    sc = load_scenario(INITIAL)
+    S = sc.substeps_per_period
+    free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
+    n_free = int(free.n_valid[0])
+    free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
+    np.savez(out / "uncontrolled.npz", **free_rows)
+    X_ref = reference_rows(S)
+    Xc = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
+    Xu = states18(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"])
+    err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)
+    err_u = np.linalg.norm(W_X * (Xu - X_ref[np.arange(len(Xu)) % S]), axis=1)
+    cmds, status = commands_and_status(out / "bag")
+    summary = {
+        "periods": periods, "wall_time_s": wall, "output": str(out),
+        "boundaries": [{"period": p, "t_s": p * float(sc.kinematics.T),
+                        "error_controlled": float(err_c[p * S]) if p * S < len(err_c) else None,
+                        "error_uncontrolled": float(err_u[p * S]) if p * S < len(err_u) else None}
+                       for p in range(periods + 1)],
+        "solves": [{"period": s.period_index, "solve_time_s": s.solve_time_s, "iterations": s.iterations,
+                    "cost_at_zero": s.cost_at_zero, "cost": s.cost, "success": s.success, "message": s.message}
+                   for s in status],
+        "uncontrolled_status": free.status[0],
+        "error_uncontrolled_max": float(np.nanmax(err_u)),
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    from .figures import figure_fig4
+
+    figs = figure_fig4(out, ctrl, err_c, free_rows, err_u, X_ref, cmds, S)
+    print_summary(summary)
+    print(f"bag: {out / 'bag'}\nfigures: {', '.join(str(f) for f in figs)}\nsummary: {out / 'summary.json'}")
+    return 0 if run["sim_rc"] == 0 else 1
+
+
+def print_summary(s: dict) -> None:
+    print("\nweighted error ||W_x o (X - X_d)|| at the period boundaries")
+    print(f"{'period':>6} {'t [ms]':>8} {'controlled':>11} {'uncontrolled':>13}")
+    for b in s["boundaries"]:
+        c = f"{b['error_controlled']:.4f}" if b["error_controlled"] is not None else "-"
+        u = f"{b['error_uncontrolled']:.4f}" if b["error_uncontrolled"] is not None else "diverged"
+        print(f"{b['period']:>6} {b['t_s'] * 1e3:>8.1f} {c:>11} {u:>13}")
+    print(f"\n{'period':>6} {'solve [s]':>10} {'iterations':>11} {'J(Delta=0)':>11} {'J':>9}  status")
+    for v in s["solves"]:
+        print(f"{v['period']:>6} {v['solve_time_s']:>10.2f} {v['iterations']:>11d} {v['cost_at_zero']:>11.4f} "
+              f"{v['cost']:>9.4f}  {'ok' if v['success'] else 'fallback'}: {v['message']}")
+    if s["uncontrolled_status"]:
+        print(f"uncontrolled: {s['uncontrolled_status']}")
+    print(f"uncontrolled error reaches {s['error_uncontrolled_max']:.1f}; demo wall time {s['wall_time_s']:.1f} s")

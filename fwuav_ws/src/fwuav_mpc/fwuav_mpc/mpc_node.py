@@ -1,0 +1,126 @@
+"""``ros2 run fwuav_mpc mpc_node`` / ``./fwuav mpc``: the model-predictive controller as a node.
+
+Wiring only: at each period boundary of the body state (substep 0) it solves the MPC problem
+(problem.py, mpc.py) from that state, warm-started with the previous solution shifted by one
+period, and publishes the first period as a WingKinematicsCommand and a ControllerStatus. A failed
+or over-budget solve still answers, with the best iterate or Delta = 0, and says so in the status.
+Prints one line per period: ``period P: ...``.
+"""
+from __future__ import annotations
+
+import sys
+from dataclasses import replace
+
+import numpy as np
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+from fwuav_msgs.msg import ControllerStatus
+from fwuav_sim import node_runtime, ros_io
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import BodyState, make_model
+from fwuav_sim.node_runtime import Param
+from fwuav_sim.ros_io import stamp
+from fwuav_sim.scenario import ScenarioError, load_scenario
+
+from .mpc import MpcSolver, SolverOptions
+from .problem import first_period_knots, problem_from, shifted
+
+PARAMS = [
+    Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
+    Param("variant", "", "aerodynamic variant of the prediction model (paper | consistent); empty: the reference's"),
+    Param("substeps_per_period", 100, "prediction integrator steps per period (as the simulator)", (10, 10_000)),
+    Param("n_s", 10, "knot intervals per period", (2, 100)),
+    Param("horizon_periods", 2, "prediction horizon [periods]", (1, 10)),
+    Param("delta_bound_rad", 0.2, "box bound on every Delta value [rad]", (0.001, 1.5)),
+    Param("time_budget_s", 10.0, "wall-time budget of one solve [s]", (0.01, 3600.0)),
+    Param("max_iterations", 40, "Gauss-Newton iterations per solve", (0, 10_000)),
+    Param("fd_step_rad", 1e-4, "forward-difference step of the Jacobian [rad]", (1e-9, 1e-2)),
+    Param("periods", 0, "answer periods 0 .. periods-1 only; 0 = every period", (0, 10_000_000)),
+]
+
+
+def _state(msg) -> BodyState:
+    v = lambda a: np.array([[a.x, a.y, a.z]])  # noqa: E731
+    R = np.asarray(msg.attitude, dtype=float).reshape(3, 3).T[None]  # column-major in the message
+    return BodyState(v(msg.position), R, v(msg.velocity), v(msg.angular_velocity))
+
+
+class MpcNode(Node):
+    def __init__(self) -> None:
+        super().__init__("fwuav_mpc")
+        v = node_runtime.declare(self, PARAMS)
+        orbit = load_scenario(v["reference"])
+        if v["variant"]:
+            orbit = replace(orbit, model=make_model(v["variant"], orbit.model.aero.n_stations))
+        self.problem = problem_from(orbit, n_s=v["n_s"], horizon_periods=v["horizon_periods"],
+                                    substeps_per_period=v["substeps_per_period"], delta_bound_rad=v["delta_bound_rad"])
+        self.solver = MpcSolver(self.problem, SolverOptions(max_iterations=v["max_iterations"],
+                                                            time_budget_s=v["time_budget_s"],
+                                                            fd_step_rad=v["fd_step_rad"]))
+        self.periods = v["periods"]
+        self.pending: list[tuple[int, float, BodyState]] = []
+        self.answered: set[int] = set()
+        self.z_prev: np.ndarray | None = None
+        topic, msg_type = ros_io.TOPICS["body_state"]
+        self.create_subscription(msg_type, topic, self._on_state, ros_io.QOS["body_state"])
+        self.pub_cmd = self.create_publisher(ros_io.TOPICS["command"][1], ros_io.TOPICS["command"][0],
+                                             ros_io.QOS["command"])
+        self.pub_status = self.create_publisher(ControllerStatus, ros_io.TOPICS["controller_status"][0],
+                                                ros_io.QOS["controller_status"])
+        self.executor_ = SingleThreadedExecutor()
+        self.executor_.add_node(self)
+
+    def _on_state(self, msg) -> None:
+        p = msg.period_index
+        if msg.substep_index == 0 and p not in self.answered and (self.periods == 0 or p < self.periods):
+            self.pending.append((p, msg.time_s, _state(msg)))
+
+    def answer(self, period: int, t0_s: float, state: BodyState) -> None:
+        """Solve from the boundary state and publish the command and the status."""
+        pb = self.problem
+        z_init = None if self.z_prev is None else shifted(pb, self.z_prev)
+        try:
+            r = self.solver.solve(state, t0_s, z_init)
+            z, J, J0, it, ok, why, wall = r.z, r.cost, r.cost_at_zero, r.iterations, r.success, r.message, r.solve_time_s
+        except Exception as exc:  # never leave the simulator without an answer
+            z, J, J0, it, ok, why, wall = np.zeros(pb.n_z), float("nan"), float("nan"), 0, False, \
+                f"solver error ({type(exc).__name__}: {exc}): sending Delta = 0", 0.0
+        self.z_prev = z
+        self.pub_cmd.publish(ros_io.command_message(period, t0_s, pb.T_s, first_period_knots(pb, z), J, t0_s))
+        status = ControllerStatus(period_index=period, solve_time_s=wall, iterations=it, cost=J, cost_at_zero=J0,
+                                  success=ok, message=why)
+        status.header.stamp = stamp(t0_s)
+        self.pub_status.publish(status)
+        self.answered.add(period)
+        print(f"period {period}: J {J0:.4g} -> {J:.4g} in {wall:.2f} s, {it} iterations, "
+              f"max|Delta| {np.abs(z).max():.3f} rad, {'ok' if ok else 'FALLBACK'}: {why}", flush=True)
+
+    def run(self, stop) -> int:
+        print("mpc ready", flush=True)
+        while not stop.requested:
+            self.executor_.spin_once(timeout_sec=0.05)
+            while self.pending and not stop.requested:
+                period, t0, state = self.pending.pop(0)
+                if period not in self.answered:
+                    self.answer(period, t0, state)
+        return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    stop = node_runtime.init(argv if argv is not None else sys.argv)
+    try:
+        node = MpcNode()
+    except (ParameterError, ScenarioError) as exc:
+        rclpy.try_shutdown()
+        return node_runtime.fail("mpc_node", f"invalid parameter: {exc}")
+    try:
+        return node.run(stop)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,144 @@
+"""The paper's MPC problem (§4.4, model.md §8), described apart from any solver. No ROS.
+
+Decision variables z: Delta at the interior knots of each period of the horizon, shape
+(n_periods, 6, N_s - 1) flattened (Delta = 0 at every period boundary); 2 x 6 x 9 = 108 values.
+Cost: J = sum_{i=1}^{N_p} W_i || W_x o (X(t_i) - X_d(t_i)) ||_2 over the 18-vector state at the
+knots t_i = t0 + i T / N_s, with X_d the hover orbit repeated every period.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fwuav_sim.model.kinematics import N_DELTA, DeltaSchedule, FlappingKinematics
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import BodyState, Envelope, FlightModel, simulate
+from fwuav_sim.scenario import Scenario
+
+#: Published state weights (model.md §8): x, R (column-major), x_dot, Omega.
+W_X = np.r_[np.full(3, 15.0), np.full(9, 1.5), np.full(3, 5.0), np.ones(3)]
+
+
+def knot_weights(n_knots: int) -> np.ndarray:
+    """W_i = 10^linspace(-0.5, 1, N_p), normalized to sum 1 (model.md §8)."""
+    w = 10.0 ** np.linspace(-0.5, 1.0, n_knots)
+    return w / w.sum()
+
+
+@dataclass(frozen=True)
+class MpcProblem:
+    """Everything constant across solves. Built with ``problem_from(scenario)``.
+
+    model, kinematics: the prediction model (the simulator's variant and substeps).
+    X_ref: (N_s + 1, 18) the hover orbit at the knots of one period (row 0 = period start).
+    delta_bound_rad: box bound |Delta| <= bound on every decision variable.
+    """
+
+    model: FlightModel
+    kinematics: FlappingKinematics
+    X_ref: np.ndarray
+    n_s: int = 10
+    horizon_periods: int = 2
+    substeps_per_period: int = 100
+    delta_bound_rad: float = 0.2
+    W_x: np.ndarray = field(default_factory=lambda: W_X.copy())
+    envelope: Envelope = field(default_factory=Envelope)
+
+    def __post_init__(self) -> None:
+        if self.n_s < 2 or self.substeps_per_period % self.n_s:
+            raise ParameterError(f"n_s: must be >= 2 and divide substeps_per_period ({self.substeps_per_period}), "
+                                 f"got {self.n_s}")
+        if self.horizon_periods < 1:
+            raise ParameterError(f"horizon_periods: must be >= 1, got {self.horizon_periods}")
+        if not (0.0 < self.delta_bound_rad <= 1.5):
+            raise ParameterError(f"delta_bound_rad: must be in (0, 1.5] rad, got {self.delta_bound_rad}")
+        if self.X_ref.shape != (self.n_s + 1, 18):
+            raise ParameterError(f"X_ref: expected shape ({self.n_s + 1}, 18), got {self.X_ref.shape}")
+
+    @property
+    def T_s(self) -> float:
+        return float(self.kinematics.T)
+
+    @property
+    def n_knots(self) -> int:
+        """N_p: knots in the horizon with a cost term (t_1 .. t_{N_p})."""
+        return self.horizon_periods * self.n_s
+
+    @property
+    def n_z(self) -> int:
+        return self.horizon_periods * N_DELTA * (self.n_s - 1)
+
+    @property
+    def W_i(self) -> np.ndarray:
+        return knot_weights(self.n_knots)
+
+    def X_d(self) -> np.ndarray:
+        """(N_p, 18) the reference at t_1 .. t_{N_p}: the orbit repeated every period."""
+        return self.X_ref[(np.arange(self.n_knots) % self.n_s) + 1]  # t_i with i = 1..N_p
+
+
+def problem_from(orbit: Scenario, **kw) -> MpcProblem:
+    """The problem with the reference orbit of a hover scenario (its initial state and kinematics)."""
+    n_s = kw.get("n_s", 10)
+    S = kw.get("substeps_per_period", orbit.substeps_per_period)
+    traj = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S)
+    X = BodyState(traj.x[0], traj.R[0], traj.x_dot[0], traj.Omega[0]).to_vector()
+    kw.setdefault("substeps_per_period", S)
+    return MpcProblem(model=orbit.model, kinematics=orbit.kinematics, X_ref=X[:: S // n_s], **kw)
+
+
+def knots_of(problem: MpcProblem, z: np.ndarray) -> np.ndarray:
+    """Decision vectors z (B, n_z) -> Delta knots (B, 6, N_p + 1), zero at every period boundary."""
+    z = np.atleast_2d(z)
+    B, P, n = z.shape[0], problem.horizon_periods, problem.n_s
+    inner = z.reshape(B, P, N_DELTA, n - 1)
+    knots = np.zeros((B, N_DELTA, P * n + 1))
+    for p in range(P):
+        knots[:, :, p * n + 1:(p + 1) * n] = inner[:, p]
+    return knots
+
+
+def first_period_knots(problem: MpcProblem, z: np.ndarray) -> np.ndarray:
+    """(6, N_s + 1) knots of the first period of one solution: what is applied."""
+    return knots_of(problem, z)[0, :, : problem.n_s + 1]
+
+
+def shifted(problem: MpcProblem, z: np.ndarray) -> np.ndarray:
+    """Warm start for the next period: drop the first period, append zeros."""
+    inner = np.asarray(z).reshape(problem.horizon_periods, N_DELTA, problem.n_s - 1)
+    return np.concatenate([inner[1:], np.zeros_like(inner[:1])]).reshape(-1)
+
+
+def knot_states(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarray) -> np.ndarray:
+    """Predicted 18-vector states at t_1 .. t_{N_p} for each z (B, n_z): (B, N_p, 18); NaN rows
+    where a prediction left the envelope."""
+    z = np.atleast_2d(z)
+    B = z.shape[0]
+    kin = FlappingKinematics.stack([problem.kinematics] * B) if B > 1 else problem.kinematics
+    s0 = BodyState(*(np.repeat(a, B, axis=0) for a in state0))
+    delta = DeltaSchedule(knots_of(problem, z), t0_s, problem.T_s / problem.n_s)
+    traj = simulate(problem.model, kin, s0, problem.horizon_periods, problem.substeps_per_period, delta=delta,
+                    t0_s=t0_s, envelope=problem.envelope)
+    step = problem.substeps_per_period // problem.n_s
+    rows = np.arange(1, problem.n_knots + 1) * step
+    X = BodyState(traj.x[:, rows].reshape(-1, 3), traj.R[:, rows].reshape(-1, 3, 3),
+                  traj.x_dot[:, rows].reshape(-1, 3), traj.Omega[:, rows].reshape(-1, 3)).to_vector()
+    return X.reshape(B, problem.n_knots, 18)
+
+
+def residuals(problem: MpcProblem, X: np.ndarray) -> np.ndarray:
+    """r_i = W_x o (X(t_i) - X_d(t_i)): (..., N_p, 18)."""
+    return problem.W_x * (X - problem.X_d())
+
+
+def cost(problem: MpcProblem, X: np.ndarray) -> np.ndarray:
+    """J = sum_i W_i ||r_i|| (paper §4.4); +inf for a prediction that diverged."""
+    J = (problem.W_i * np.linalg.norm(residuals(problem, X), axis=-1)).sum(-1)
+    return np.where(np.isfinite(J), J, np.inf)
+
+
+def weighted_error(problem: MpcProblem, state: BodyState, t_s: float) -> np.ndarray:
+    """||W_x o (X(t) - X_d(t))|| at a knot time t (the demo's per-period figure), (B,)."""
+    k = int(round((t_s / problem.T_s) * problem.n_s)) % problem.n_s
+    return np.linalg.norm(problem.W_x * (state.to_vector() - problem.X_ref[k]), axis=-1)

@@ -1,0 +1,67 @@
+"""Start fwuav nodes as separate processes (no launch system on PyPI): loopback-only DDS, one log
+file per process, waiting for a line in a log. Used by ``./fwuav demo`` and ``./fwuav bench``."""
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+
+def loopback_env(domain_id: int | None = None) -> dict:
+    """os.environ with DDS discovery on this host only, and a ROS_DOMAIN_ID if given."""
+    env = dict(os.environ)
+    env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = env.get("ROS_AUTOMATIC_DISCOVERY_RANGE") or "LOCALHOST"
+    if domain_id is not None:
+        env["ROS_DOMAIN_ID"] = str(domain_id)
+    env["PYTHONUNBUFFERED"] = "1"
+    return env
+
+
+def _param(value) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return str(value)
+
+
+class NodeProcess:
+    """One node (``python -m module --ros-args -p k:=v ...``), stdout+stderr into ``log``."""
+
+    def __init__(self, module: str, params: dict, env: dict, log: Path) -> None:
+        argv = [sys.executable, "-m", module, "--ros-args"]
+        for k, v in params.items():
+            argv += ["-p", f"{k}:={_param(v)}"]
+        self.log = Path(log)
+        self._file = open(self.log, "w")
+        self.popen = subprocess.Popen(argv, env=env, stdout=self._file, stderr=subprocess.STDOUT)
+        self.name = module.rsplit(".", 1)[-1]
+
+    def text(self) -> str:
+        return self.log.read_text()
+
+    def wait_for(self, needle: str, timeout: float = 180.0) -> None:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if needle in self.text():
+                return
+            if self.popen.poll() is not None:
+                raise RuntimeError(f"{self.name} exited ({self.popen.returncode}):\n{self.text()}")
+            time.sleep(0.05)
+        raise RuntimeError(f"{self.name}: no {needle!r} within {timeout:g} s")
+
+    def running(self) -> bool:
+        return self.popen.poll() is None
+
+    def stop(self, timeout: float = 60.0) -> int:
+        """SIGINT (the nodes finish cleanly on it), then wait; SIGKILL if it hangs."""
+        if self.popen.poll() is None:
+            self.popen.send_signal(signal.SIGINT)
+        try:
+            return self.popen.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            self.popen.kill()
+            return self.popen.wait()
+        finally:
+            self._file.close()
