@@ -29,7 +29,14 @@ class SolverOptions:
     """max_iterations: Gauss-Newton iterations; time_budget_s: wall-time budget of one solve (an
     iteration that would not fit is not started); fd_step_rad: forward-difference step; rtol:
     stop when an iteration from a fresh Jacobian lowers J by less than this fraction; refresh_below:
-    recompute the Jacobian after an iteration on an updated one that lowered J by less than this."""
+    recompute the Jacobian after an iteration on an updated one that lowered J by less than this.
+
+    fd_step_rad is also a smoothing scale. The lift of model.md §4 jumps where U1 U3 changes sign,
+    so J(z) is rugged at small scales: a 1e-5 rad forward difference sometimes straddles a jump
+    (the assembled gradient was off by 2x along a random direction), 1e-7 is accurate but leads
+    the iteration into nearby kinks. Measured from the paper's initial state, 3 periods, 10 s
+    budget: weighted error at 3T of 0.030 with 1e-4, 0.09 with 1e-6 and 1e-7, 0.037 with 1e-3.
+    """
 
     max_iterations: int = 40
     time_budget_s: float = 10.0

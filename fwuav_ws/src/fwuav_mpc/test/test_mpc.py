@@ -1,0 +1,140 @@
+"""The MPC core without ROS: the problem's structure, the cost on the reference, the solver's
+gradient against finite differences of the cost, and solves that lower the cost in closed loop
+with the simulator's session."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fwuav_mpc.mpc import MpcSolver, SolverOptions, broyden, jacobian
+from fwuav_mpc.problem import (W_X, cost, first_period_knots, knot_states, knot_weights, knots_of, problem_from,
+                               residuals, shifted, weighted_error)
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import BodyState, simulate
+from fwuav_sim.scenario import load_scenario
+from fwuav_sim.session import Session, SimSettings
+
+
+@pytest.fixture(scope="module")
+def orbit():
+    return load_scenario("hover_abdomen")
+
+
+@pytest.fixture(scope="module")
+def problem(orbit):
+    return problem_from(orbit)
+
+
+def test_problem_is_the_papers(problem):
+    assert problem.n_z == 108 and problem.n_knots == 20
+    w = knot_weights(20)
+    assert w.sum() == pytest.approx(1.0) and np.all(np.diff(w) > 0)
+    assert w[-1] / w[0] == pytest.approx(10 ** 1.5)
+    assert list(W_X) == [15.0] * 3 + [1.5] * 9 + [5.0] * 3 + [1.0] * 3
+
+
+def test_knots_are_zero_at_every_boundary_and_shift(problem, rng):
+    z = rng.uniform(-0.1, 0.1, problem.n_z)
+    k = knots_of(problem, z)[0]
+    assert k.shape == (6, 21) and np.all(k[:, [0, 10, 20]] == 0.0)
+    np.testing.assert_array_equal(knots_of(problem, shifted(problem, z))[0, :, :11], k[:, 10:])
+    assert np.all(knots_of(problem, shifted(problem, z))[0, :, 10:] == 0.0)
+    np.testing.assert_array_equal(first_period_knots(problem, z), k[:, :11])
+
+
+@pytest.mark.parametrize("kw, message", [({"n_s": 7}, "n_s: must be >= 2 and divide"),
+                                         ({"delta_bound_rad": 0.0}, "delta_bound_rad: must be in"),
+                                         ({"horizon_periods": 0}, "horizon_periods: must be >= 1")])
+def test_invalid_problem_is_refused(orbit, kw, message):
+    with pytest.raises(ParameterError, match=message):
+        problem_from(orbit, **kw)
+
+
+def test_cost_is_zero_on_the_reference_up_to_its_periodicity(problem, orbit):
+    """Delta = 0 from the orbit's own state: the first period's residuals vanish exactly; the second
+    period's are the orbit's own one-period closure error, repeated."""
+    X = knot_states(problem, orbit.state0, 0.0, np.zeros(problem.n_z))
+    r = residuals(problem, X)[0]
+    assert np.abs(r[:10]).max() < 1e-12
+    closure = problem.W_x * (problem.X_ref[10] - problem.X_ref[0])  # weighted periodicity residual
+    assert np.linalg.norm(r[10]) <= 2 * np.linalg.norm(closure) + 1e-12
+    assert cost(problem, X)[0] < 3e-3
+
+
+def test_weighted_error_at_the_paper_initial_state(problem):
+    s = load_scenario("paper_initial").state0
+    assert weighted_error(problem, s, 0.0)[0] == pytest.approx(0.107, abs=5e-4)  # model.md §8
+
+
+def test_broyden_update_matches_the_secant(rng):
+    A = rng.normal(size=(4, 3, 5))
+    dz, dX = rng.normal(size=5), rng.normal(size=12)
+    np.testing.assert_allclose(broyden(A, dz, dX).reshape(12, 5) @ dz, dX, rtol=1e-12)
+
+
+def test_solver_gradient_agrees_with_central_differences_of_the_cost(problem, rng):
+    """The gradient the solver assembles (reweighted residuals times its difference Jacobian)
+    against central differences of J itself along random directions. A step of 1e-7 rad keeps
+    the difference clear of the lift discontinuities (the default 1e-4 rad is a smoothing scale: SolverOptions)."""
+    s0 = load_scenario("paper_initial").state0
+    solver = MpcSolver(problem, SolverOptions(fd_step_rad=1e-7))
+    z = rng.uniform(-0.02, 0.02, problem.n_z)
+    g = solver.gradient(s0, 0.0, z)
+    for _ in range(3):
+        d = rng.normal(size=problem.n_z)
+        d /= np.linalg.norm(d)
+        eps = 1e-6
+        Jp, Jm = cost(problem, knot_states(problem, s0, 0.0, np.stack([z + eps * d, z - eps * d])))
+        assert g @ d == pytest.approx((Jp - Jm) / (2 * eps), rel=1e-2)
+
+
+def test_causal_jacobian_equals_full_horizon_differences(problem, rng):
+    """Starting each perturbed trajectory at the knot before the perturbed one changes nothing."""
+    s0 = load_scenario("paper_initial").state0
+    z = rng.uniform(-0.02, 0.02, problem.n_z)
+    X = knot_states(problem, s0, 0.0, z)[0]
+    step = 1e-4
+    A = jacobian(problem, s0, 0.0, z, X, step)
+    cols = [0, 17, 53, 54, 80, 107]  # first and later knots of both periods
+    Z = np.repeat(z[None], len(cols), axis=0)
+    Z[np.arange(len(cols)), cols] += step
+    full = (knot_states(problem, s0, 0.0, Z) - X[None]) / step
+    for i, c in enumerate(cols):
+        np.testing.assert_allclose(A[:, :, c], full[i], rtol=0, atol=1e-8 * np.abs(full[i]).max())
+        knot = problem.n_s * (c // 54) + (c % 9) + 1
+        assert np.all(A[: knot - 1, :, c] == 0.0)  # causality: no effect before the knot before it
+
+
+def test_solve_from_a_small_perturbation_lowers_the_cost_and_the_error(problem, orbit):
+    """acados style: solve, apply the first period in the simulator's session, compare."""
+    s0 = orbit.state0
+    perturbed = BodyState(s0.x + 2e-4, s0.R, s0.x_dot * 1.05, s0.Omega + np.array([[0.05, 0.2, -0.05]]))
+    solver = MpcSolver(problem, SolverOptions(time_budget_s=60.0, max_iterations=8))
+    r = solver.solve(perturbed, 0.0)
+    assert r.cost < 0.5 * r.cost_at_zero and r.iterations >= 1 and r.message
+    assert np.abs(r.z).max() <= problem.delta_bound_rad
+    scenario = orbit.__class__(**{**orbit.__dict__, "state0": perturbed})
+    controlled, free = Session(scenario, SimSettings()), Session(scenario, SimSettings())
+    controlled.fly_period(first_period_knots(problem, r.z))
+    free.fly_period(None)
+    T = problem.T_s
+    assert weighted_error(problem, controlled.state, T)[0] < weighted_error(problem, free.state, T)[0]
+
+
+def test_over_budget_solve_still_answers_and_says_so(problem):
+    s0 = load_scenario("paper_initial").state0
+    r = MpcSolver(problem, SolverOptions(time_budget_s=0.05)).solve(s0, 0.0)
+    assert not r.success and "time budget" in r.message
+    assert r.z.shape == (problem.n_z,) and np.isfinite(r.cost)
+
+
+def test_diverging_prediction_falls_back_to_zero(problem, orbit):
+    s0 = orbit.state0
+    wild = BodyState(s0.x, s0.R, s0.x_dot, s0.Omega + 400.0)
+    r = MpcSolver(problem).solve(wild, 0.0)
+    assert not r.success and np.all(r.z == 0.0) and "Delta = 0" in r.message
+
+
+@pytest.fixture
+def rng():
+    return np.random.default_rng(5)

@@ -1,0 +1,68 @@
+"""One closed-loop period over real DDS: recorder, mpc_node and sim_node as separate processes.
+The command is for period 0, the status is published, and the recorded flight is the offline
+flight with exactly the commanded Delta."""
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+import pytest
+import yaml
+
+from processes import Proc
+
+from fwuav_sim import simulate_cli
+from fwuav_sim.bag import decoded
+from fwuav_sim.scenario import resolve
+
+S = 100
+
+
+@pytest.fixture(scope="module")
+def closed_loop(tmp_path_factory, ros_env):
+    tmp = tmp_path_factory.mktemp("closed_loop")
+    bag = tmp / "bag"
+    rec = Proc.node("rec", "fwuav_sim.record_node", {"output": str(bag)}, ros_env, tmp)
+    mpc = Proc.node("mpc", "fwuav_mpc.mpc_node", {"periods": 1, "time_budget_s": 3.0, "max_iterations": 3},
+                    ros_env, tmp)
+    sim = None
+    try:
+        rec.wait_for("recording to")
+        mpc.wait_for("mpc ready")
+        sim = Proc.node("sim", "fwuav_sim.sim_node", {"scenario": "paper_initial", "periods": 1,
+                                                      "wait_for_subscribers": 2, "wait_for_controller_s": 30.0,
+                                                      "command_timeout_s": 60.0, "on_timeout": "stop"},
+                        ros_env, tmp)
+        assert sim.wait(timeout=180) == 0, sim.output() + mpc.output()
+    finally:
+        for p in (sim, mpc, rec):
+            if p:
+                p.interrupt()
+    return {"tmp": tmp, "bag": bag, "mpc": mpc.output(), "sim": sim.output()}
+
+
+def test_command_and_status_for_period_zero(closed_loop):
+    cmds = [m for _, m in decoded(closed_loop["bag"], {"/fwuav/command"})]
+    status = [m for _, m in decoded(closed_loop["bag"], {"/fwuav/controller_status"})]
+    assert [c.period_index for c in cmds] == [0] and cmds[0].start_time_s == 0.0
+    assert [s.period_index for s in status] == [0]
+    assert status[0].iterations >= 1 and status[0].cost < status[0].cost_at_zero and status[0].message
+    assert np.abs(np.asarray(cmds[0].delta)).max() > 0.0
+    assert "period 0: J" in closed_loop["mpc"] and "refused" not in closed_loop["sim"]
+
+
+def test_recorded_flight_is_the_offline_flight_with_the_command(closed_loop):
+    cmd = next(m for _, m in decoded(closed_loop["bag"], {"/fwuav/command"}))
+    knots = np.asarray(cmd.delta).reshape(6, -1)
+    doc = yaml.safe_load(resolve("paper_initial").read_text())
+    doc["simulation"]["periods"] = 1
+    doc["delta"] = {"n_s": knots.shape[1] - 1, "periods": [knots.tolist()]}
+    path = closed_loop["tmp"] / "commanded.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    out = closed_loop["tmp"] / "commanded.npz"
+    assert simulate_cli.main(argparse.Namespace(scenario=str(path), output=str(out), csv=None)) == 0
+    ref = np.load(out)
+    x = np.array([[m.position.x, m.position.y, m.position.z] for _, m in decoded(closed_loop["bag"],
+                                                                                 {"/fwuav/body_state"})])
+    assert x.shape == (S + 1, 3)
+    np.testing.assert_allclose(x, ref["x"], rtol=0, atol=1e-9)
