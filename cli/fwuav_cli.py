@@ -84,7 +84,7 @@ def _bench_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmark the flight model (wall time per flapping period)")
     p.add_argument("--repeats", type=int, default=7, help="timed repetitions per case (median reported)")
     p.add_argument("--batch", type=int, default=128, help="batch size of the batched case")
-    p.add_argument("--only", nargs="+", choices=["model", "node"],
+    p.add_argument("--only", nargs="+", choices=["model", "node", "mpc"],
                    help="run only these sections (default: all)")
     p.add_argument("--node-periods", type=int, default=10,
                    help="periods per sim+recorder run (the open-loop hover orbit diverges after ~16)")
