@@ -88,45 +88,13 @@ def node_section(args) -> None:
             print(f"  sent {m['sent']}, recorded {m['recorded']}")
 
 
-def mpc_section(args) -> None:
-    """One MPC re-optimization (the core, in-process) along the demo's 3 periods, and the demo."""
-    import tempfile
-    import time
-    from argparse import Namespace
-    from contextlib import redirect_stdout
-    from io import StringIO
-    from pathlib import Path
-
-    from fwuav_mpc import demo
-    from fwuav_mpc.mpc import MpcSolver, SolverOptions
-    from fwuav_mpc.problem import first_period_knots, problem_from, shifted
-
-    from .session import Session, SimSettings
-
-    print("\nMPC re-optimization (108 variables, 2-period horizon, 100 substeps, budget 10 s) along the "
-          "closed loop from the paper's initial state")
-    problem = problem_from(load_scenario("hover_abdomen"))
-    solver = MpcSolver(problem, SolverOptions())
-    session = Session(load_scenario("paper_initial"), SimSettings())
-    times, z = [], None
-    for p in range(3):
-        r = solver.solve(session.state, session.period_start_s, None if z is None else shifted(problem, z))
-        z = r.z
-        times.append(r.solve_time_s)
-        print(f"  period {p}: {r.solve_time_s:6.2f} s, {r.iterations:3d} iterations, J {r.cost_at_zero:.4g} -> "
-              f"{r.cost:.4g} ({r.message})", flush=True)
-        session.fly_period(first_period_knots(problem, r.z))
-    print(f"  median {np.median(times):.2f} s per re-optimization (floor 10 s; published: about 2,000 s)")
-    with tempfile.TemporaryDirectory(prefix="fwuav-bench-demo-") as tmp:
-        t = time.perf_counter()
-        with redirect_stdout(StringIO()):
-            rc = demo.main(Namespace(periods=3, time_budget=10.0, output=str(Path(tmp) / "run")))
-        print(f"  ./fwuav demo (3 periods, processes, recording, figures): {time.perf_counter() - t:.1f} s wall"
-              + ("" if rc == 0 else f" (exit {rc})"))
-
-
 def main(args) -> int:
-    sections = {"model": model_section, "node": node_section, "mpc": mpc_section}
-    for name in args.only or list(sections):
-        sections[name](args)
+    sections = {"model": model_section, "node": node_section}
+    for name in args.only or ["model", "node", "mpc"]:
+        if name in sections:
+            sections[name](args)
+    if "mpc" in (args.only or ["mpc"]):
+        from importlib import import_module  # fwuav_mpc builds on fwuav_sim, not the other way round
+
+        import_module("fwuav_mpc.bench").mpc_section(args)
     return 0
