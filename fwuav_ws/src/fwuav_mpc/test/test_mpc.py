@@ -138,3 +138,12 @@ def test_diverging_prediction_falls_back_to_zero(problem, orbit):
 @pytest.fixture
 def rng():
     return np.random.default_rng(5)
+
+
+def test_uncontrolled_flight_leaves_the_orbit_within_two_periods(problem):
+    """The paper's premise (§4.4): without control the weighted error passes 10 by t = 2T."""
+    sc = load_scenario("paper_initial")
+    tr = simulate(sc.model, sc.kinematics, sc.state0, 2, 100)
+    end = BodyState(tr.x[:, 200], tr.R[:, 200], tr.x_dot[:, 200], tr.Omega[:, 200])
+    assert weighted_error(problem, sc.state0, 0.0)[0] < 0.11
+    assert weighted_error(problem, end, 2 * problem.T_s)[0] > 10.0
