@@ -66,7 +66,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("shell", help="an interactive shell with the workspace sourced")
     p.set_defaults(func=cmd_shell)
 
-    from_modules = [_demo_parser, _mpc_parser, _simulate_parser, _sim_parser, _record_parser, _replay_parser, _plot_parser, _bench_parser]
+    from_modules = [_demo_parser, _mpc_parser, _hover_parser, _study_parsers, _simulate_parser, _sim_parser, _record_parser, _replay_parser, _plot_parser, _bench_parser]
     for add in from_modules:
         add(sub)
     return parser
@@ -105,8 +105,38 @@ def _demo_parser(sub: argparse._SubParsersAction) -> None:
                                    "writes the bag, the Fig. 4 figures and summary.json into runs/<timestamp>/.")
     p.add_argument("--periods", type=int, default=3, help="flapping periods to fly (default 3)")
     p.add_argument("--time-budget", type=float, default=10.0, help="wall-time budget of one MPC solve [s]")
+    p.add_argument("--variant", choices=["paper", "consistent"], default="paper",
+                   help="model variant of simulator and MPC (consistent: reference orbit_consistent_varying)")
     p.add_argument("-o", "--output", help="output directory (default runs/<UTC timestamp>)")
     p.set_defaults(func=lambda a: _run("fwuav_mpc.demo", a))
+
+
+def _hover_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("hover", help="hover-orbit optimizer (multistart SQP, paper §4.3) to a scenario file")
+    p.add_argument("--variant", choices=["paper", "consistent"], default="paper")
+    p.add_argument("--abdomen", choices=["varying", "fixed"], default="varying")
+    p.add_argument("--starts", type=int, default=20, help="random starts (default 20)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the random starts (recorded in the output)")
+    p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="worker processes")
+    p.add_argument("--time-limit", type=float, default=30.0, help="minutes; no new start after it (default 30)")
+    p.add_argument("--max-iterations", type=int, default=150, help="SQP iterations per start")
+    p.add_argument("--screen", type=int, default=4096,
+                   help="random candidates evaluated (batched) to pick the starts with the lowest merit")
+    p.add_argument("--polish", metavar="ORBIT.yaml", help="re-converge from this orbit instead of random starts")
+    p.add_argument("-o", "--output", required=True, help="orbit scenario file to write")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.hover_cli", a))
+
+
+def _study_parsers(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("sensitivity", help="paper Table 2: force and moment change per unit Delta, with the paper's")
+    p.add_argument("--orbit", default="hover_abdomen", help="hover orbit scenario (default: Table 1 with "
+                   "undulation, the paper's reference for Table 2)")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.study_cli", a))
+    p = sub.add_parser("abdomen-study", help="with vs without abdomen undulation: Fig. 3 panels and the change of J")
+    p.add_argument("--with-orbit", default="orbit_paper_varying", help="orbit with undulation")
+    p.add_argument("--without-orbit", default="orbit_paper_fixed", help="orbit with the abdomen fixed")
+    p.add_argument("-o", "--output", default="runs/abdomen-study", help="directory for the figures")
+    p.set_defaults(func=lambda a: _run("fwuav_sim.study_cli", a))
 
 
 def _mpc_parser(sub: argparse._SubParsersAction) -> None:

@@ -25,27 +25,31 @@ from fwuav_sim.scenario import load_scenario
 
 from .problem import W_X
 
-INITIAL, REFERENCE = "paper_initial", "hover_abdomen"
+INITIAL = "paper_initial"
+#: Reference orbit (with abdomen undulation) per model variant: Table 1 for the paper's model, the
+#: orbit of ./fwuav hover for the consistent one (Table 1 is not periodic there).
+REFERENCE = {"paper": "hover_abdomen", "consistent": "orbit_consistent_varying"}
 
 
 def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else 30 + os.getpid() % 60
 
 
-def fly_closed_loop(out: Path, periods: int, mpc_params: dict) -> dict:
+def fly_closed_loop(out: Path, periods: int, variant: str, mpc_params: dict) -> dict:
     """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes."""
     env = loopback_env(_domain())
     logs = out / "logs"
     logs.mkdir(parents=True)
     rec = NodeProcess("fwuav_sim.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
-    mpc = NodeProcess("fwuav_mpc.mpc_node", {"periods": periods, **mpc_params}, env, logs / "mpc.log")
+    mpc = NodeProcess("fwuav_mpc.mpc_node", {"periods": periods, "reference": REFERENCE[variant], "variant": variant,
+                                             **mpc_params}, env, logs / "mpc.log")
     procs = [rec, mpc]
     try:
         rec.wait_for("recording to")
         mpc.wait_for("mpc ready")
         budget = float(mpc_params.get("time_budget_s", 10.0))
         sim = NodeProcess("fwuav_sim.sim_node", {
-            "scenario": INITIAL, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
+            "scenario": INITIAL, "variant": variant, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
             "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold"},
             env, logs / "sim.log")
         procs.append(sim)
@@ -71,9 +75,9 @@ def fly_closed_loop(out: Path, periods: int, mpc_params: dict) -> dict:
     return {"sim_rc": sim_rc, "sim_log": (logs / "sim.log").read_text()}
 
 
-def reference_rows(S: int) -> np.ndarray:
+def reference_rows(variant: str, S: int) -> np.ndarray:
     """The hover orbit as 18-vectors at every substep of one period, (S, 18); row k = t mod T."""
-    orbit = load_scenario(REFERENCE)
+    orbit = load_scenario(REFERENCE[variant])
     tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S)
     X = np.concatenate([tr.x[0], np.swapaxes(tr.R[0], -1, -2).reshape(-1, 9), tr.x_dot[0], tr.Omega[0]], 1)
     return X[:S]
@@ -97,21 +101,29 @@ def main(args) -> int:
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
     out = Path(args.output or Path.cwd() / "runs" / stamp)
     out.mkdir(parents=True, exist_ok=False)
-    print(f"fwuav demo: {periods} periods from the paper's initial state, MPC in lock-step; output {out}", flush=True)
+    variant = args.variant
+    print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, MPC in lock-step; "
+          f"output {out}", flush=True)
     mpc_params = {"time_budget_s": args.time_budget}
     t0 = time.perf_counter()
-    run = fly_closed_loop(out, periods, mpc_params)
+    run = fly_closed_loop(out, periods, variant, mpc_params)
     wall = time.perf_counter() - t0
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
     ctrl = load_series(out / "bag")
     sc = load_scenario(INITIAL)
+    if variant != sc.model.aero.variant:
+        from dataclasses import replace
+
+        from fwuav_sim.model.simulate import make_model
+
+        sc = replace(sc, model=make_model(variant, sc.model.aero.n_stations))
     S = sc.substeps_per_period
     free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
     n_free = int(free.n_valid[0])
     free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
     np.savez(out / "uncontrolled.npz", **free_rows)
-    X_ref = reference_rows(S)
+    X_ref = reference_rows(variant, S)
     Xc = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
     Xu = states18(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"])
     err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)

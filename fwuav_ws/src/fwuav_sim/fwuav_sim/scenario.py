@@ -10,6 +10,7 @@ Layout (every key is checked; unknown keys are refused)::
                     x_dot: [3], Omega: [3]}
     simulation:   {periods, substeps_per_period: 100, envelope: {max_speed, max_rate}}
     delta:        {n_s: 10, periods: [6 x (n_s+1) knot values per period]}   # optional (§8)
+    orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover, not read
 """
 from __future__ import annotations
 
@@ -132,7 +133,9 @@ def parse_scenario(text: str, source: str = "scenario") -> Scenario:
         doc = yaml.safe_load(text)
     except yaml.YAMLError as exc:
         raise ScenarioError(f"{source}: not valid YAML: {exc}") from None
-    doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta"})
+    doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta", "orbit"})
+    if "orbit" in doc and not isinstance(doc["orbit"], dict):
+        raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
 
     m = _mapping(doc.get("model", {}), "model", set(), {"variant", "n_stations"})
     try:

@@ -1,0 +1,267 @@
+"""Hover orbits (paper §4.3, model.md §7): the published optimization problem and its solver.
+
+Decision variables: the symmetric wing stroke, the abdomen stroke, the flapping frequency and the
+initial body state of a planar periodic hover (20 with abdomen undulation, 18 with the abdomen
+fixed). Objective J = 1e4 int_0^T |E| dt + 1e3 int_0^T |dE/dt| dt on the 201 points of one period
+(E = 1/2 m |x_dot|^2 - m g e3.x; trapezoid rule; dE/dt by forward differences, so the second
+integral is the total variation of E). Constraints: phi_m + |phi_0| <= 75 deg, psi_m + |psi_0|
+<= 5 deg, and one-period periodicity. Plain numpy/scipy, no ROS.
+
+Periodicity: symmetric wings exert no lateral force, roll or yaw moment, so from x(0) = 0,
+R(0) = exp(theta_B e2) and Omega(0) = (0, Omega_2, 0) the flight stays in the x1-x3 plane and
+x_dot_2 stays constant. The constraints that are not identically satisfied are kept, scaled as
+published: x(T) - x(0) (3) [m], 1e-2 x the pitch change of R [rad], 1e-1 x (x_dot_1, x_dot_3)
+changes [m/s], 1e-3 x the Omega_2 change [rad/s]. x_2(T) - x_2(0) = T x_dot_2 forces x_dot_2 = 0.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .model.kinematics import AbdomenStroke, FlappingKinematics, WingStroke
+from .model.lie import axis_rotation
+from .model.params import ParameterError
+from .model.simulate import BodyState, Envelope, FlightModel, make_model, simulate
+
+DEG = np.pi / 180.0
+F_NOMINAL_HZ = 10.2247  #: model.md §7: f in [0.85, 1.15] x this
+PSI_N = 2.0
+
+#: (name, lower, upper) of every decision variable (model.md §7). The published lower bounds 0
+#: of phi_K and theta_C are open in the kinematics (phi_K in (0, 1], theta_C > 0): 1e-3 here.
+VARIABLES: list[tuple[str, float, float]] = [
+    ("beta", -np.pi / 8, np.pi / 5), ("phi_m", 0.0, np.pi / 2), ("phi_K", 1e-3, 1.0),
+    ("phi_0", -np.pi / 2, np.pi / 2), ("theta_m", 0.0, 40 * DEG), ("theta_C", 1e-3, 3.0),
+    ("theta_0", -np.pi / 6, np.pi / 6), ("theta_a", -np.pi / 2, np.pi / 2), ("psi_m", 0.0, 5 * DEG),
+    ("psi_a", -np.pi, np.pi), ("psi_0", -5 * DEG, 5 * DEG),
+    ("x_dot_1", -2.0, 2.0), ("x_dot_2", -2.0, 2.0), ("x_dot_3", -2.0, 2.0),
+    ("theta_A_m", 0.0, np.pi / 12), ("theta_A_0", np.pi / 15, np.pi / 4), ("theta_A_a", -np.pi, np.pi),
+    ("f", 0.85 * F_NOMINAL_HZ, 1.15 * F_NOMINAL_HZ), ("theta_B", 0.0, np.pi / 4), ("Omega_2", -5.0, 5.0),
+]
+FIXED_ABDOMEN_DROPS = ("theta_A_m", "theta_A_a")  #: abdomen fixed at theta_A_0
+CONSTRAINT_SCALES = np.array([1.0, 1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3])
+CONSTRAINT_NAMES = ("x1", "x2", "x3", "theta_B", "x_dot_1", "x_dot_3", "Omega_2")
+PENALTY = 1e3  #: J and constraint values of a trajectory that leaves the (wide) envelope
+
+
+@dataclass(frozen=True)
+class HoverProblem:
+    """One hover optimization: variant, abdomen 'varying' | 'fixed', the bounds, substeps."""
+
+    variant: str = "paper"
+    abdomen: str = "varying"
+    substeps_per_period: int = 200
+    lower: dict = field(default_factory=dict)  #: overrides of the published bounds, by name
+    upper: dict = field(default_factory=dict)
+    model: FlightModel = field(init=False, repr=False)
+    names: tuple = field(init=False)
+    lb: np.ndarray = field(init=False, repr=False)
+    ub: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        if self.abdomen not in ("varying", "fixed"):
+            raise ParameterError(f"abdomen: must be varying or fixed, got {self.abdomen!r}")
+        rows = [v for v in VARIABLES if not (self.abdomen == "fixed" and v[0] in FIXED_ABDOMEN_DROPS)]
+        names = tuple(r[0] for r in rows)
+        for given in (self.lower, self.upper):
+            unknown = set(given) - set(names)
+            if unknown:
+                raise ParameterError(f"{sorted(unknown)[0]}: not a decision variable ({', '.join(names)})")
+        lb = np.array([self.lower.get(n, lo) for n, lo, _ in rows], dtype=float)
+        ub = np.array([self.upper.get(n, hi) for n, _, hi in rows], dtype=float)
+        for n, lo, hi in zip(names, lb, ub):
+            if not (np.isfinite(lo) and np.isfinite(hi) and lo < hi):
+                raise ParameterError(f"{n}: infeasible bounds [{lo:g}, {hi:g}] (need lower < upper)")
+        put = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
+        put("model", make_model(self.variant))
+        put("names", names)
+        put("lb", lb)
+        put("ub", ub)
+
+    @property
+    def n(self) -> int:
+        return len(self.names)
+
+    def check_start(self, v: np.ndarray) -> None:
+        """Refuse a start outside the bounds, naming the first offending variable."""
+        v = np.asarray(v, dtype=float)
+        if v.shape != (self.n,):
+            raise ParameterError(f"start: expected {self.n} values ({', '.join(self.names)}), got {v.shape}")
+        for n, x, lo, hi in zip(self.names, v, self.lb, self.ub):
+            if not (lo <= x <= hi):
+                raise ParameterError(f"{n}: start value {x:.6g} is outside its bounds [{lo:.6g}, {hi:.6g}]")
+
+
+def _values(problem: HoverProblem, V: np.ndarray) -> dict[str, np.ndarray]:
+    """Columns of V (B, n) by name, with the fixed-abdomen variables filled in (0)."""
+    d = {n: V[:, i] for i, n in enumerate(problem.names)}
+    for n in FIXED_ABDOMEN_DROPS:
+        d.setdefault(n, np.zeros(V.shape[0]))
+    return d
+
+
+def unpack(problem: HoverProblem, V: np.ndarray) -> tuple[FlappingKinematics, BodyState]:
+    """Kinematics (batch) and initial states of decision vectors V (B, n)."""
+    V = np.atleast_2d(V)
+    d = _values(problem, V)
+    kins = []
+    for b in range(V.shape[0]):
+        g = {k: float(a[b]) for k, a in d.items()}
+        wing = WingStroke(phi_m=g["phi_m"], phi_K=g["phi_K"], phi_0=g["phi_0"], theta_m=g["theta_m"],
+                          theta_C=g["theta_C"], theta_0=g["theta_0"], theta_a=g["theta_a"], psi_m=g["psi_m"],
+                          psi_a=g["psi_a"], psi_0=g["psi_0"], psi_N=PSI_N)
+        abdomen = AbdomenStroke(theta_A_m=g["theta_A_m"], theta_A_0=g["theta_A_0"], theta_A_a=g["theta_A_a"])
+        kins.append(FlappingKinematics(f=g["f"], beta=g["beta"], right=wing, left=wing, abdomen=abdomen))
+    kin = FlappingKinematics.stack(kins) if len(kins) > 1 else kins[0]
+    B = V.shape[0]
+    R0 = np.stack([axis_rotation(1, float(t)) for t in d["theta_B"]])  # R(0) = exp(theta_B e2^)
+    Omega0 = np.zeros((B, 3))
+    Omega0[:, 1] = d["Omega_2"]
+    x_dot0 = np.stack([d["x_dot_1"], d["x_dot_2"], d["x_dot_3"]], 1)
+    return kin, BodyState(np.zeros((B, 3)), R0, x_dot0, Omega0)
+
+
+class Evaluation:
+    """J (B,), periodicity constraints c_eq (B, 7) (scaled) and inequalities c_in (B, 2) >= 0,
+    the unscaled periodicity residuals, for decision vectors V (B, n): one batched simulation."""
+
+    def __init__(self, problem: HoverProblem, V: np.ndarray) -> None:
+        V = np.atleast_2d(V)
+        kin, s0 = unpack(problem, V)
+        S = problem.substeps_per_period
+        tr = simulate(problem.model, kin, s0, 1, S, envelope=Envelope(max_speed=50.0, max_rate=5000.0))
+        P = problem.model.params
+        E = 0.5 * P.m * (tr.x_dot ** 2).sum(-1) - P.m * P.g * tr.x[..., 2]  # (B, S+1) [J]
+        t = tr.t
+        self.J = 1e4 * np.trapezoid(np.abs(E), t, axis=1) + 1e3 * np.abs(np.diff(E, axis=1)).sum(1)
+        end = BodyState(tr.x[:, S], tr.R[:, S], tr.x_dot[:, S], tr.Omega[:, S])
+        dx = end.x - s0.x
+        pitch = np.arctan2(end.R[:, 0, 2], end.R[:, 0, 0]) - np.arctan2(s0.R[:, 0, 2], s0.R[:, 0, 0])
+        dv = end.x_dot - s0.x_dot
+        dw = end.Omega - s0.Omega
+        raw = np.column_stack([dx, pitch, dv[:, 0], dv[:, 2], dw[:, 1]])
+        self.c_eq = raw * CONSTRAINT_SCALES
+        d = _values(problem, V)
+        self.c_in = np.column_stack([75 * DEG - d["phi_m"] - np.abs(d["phi_0"]),
+                                     5 * DEG - d["psi_m"] - np.abs(d["psi_0"])])
+        self.residual_x_m = np.linalg.norm(dx, axis=1)
+        self.residual_x_dot_mps = np.linalg.norm(dv, axis=1)
+        self.residual_Omega_radps = np.linalg.norm(dw, axis=1)
+        self.residual_pitch_rad = np.abs(pitch)
+        bad = (tr.n_valid < S + 1) | ~np.isfinite(self.J)
+        self.J = np.where(bad, PENALTY, self.J)
+        self.c_eq = np.where(bad[:, None], PENALTY, self.c_eq)
+
+    def violation(self) -> np.ndarray:
+        """Largest scaled constraint violation per vector (B,)."""
+        return np.maximum(np.abs(self.c_eq).max(1), np.maximum(-self.c_in, 0.0).max(1))
+
+
+@dataclass
+class StartResult:
+    """Outcome of one SQP run: the vector, J, violation, residuals, iterations, time, message."""
+
+    start_index: int
+    v: np.ndarray
+    J: float
+    violation: float
+    residual_x_m: float
+    residual_x_dot_mps: float
+    iterations: int
+    wall_s: float
+    success: bool
+    message: str
+
+
+class _Cache:
+    """Values at one v from one trajectory; derivatives (forward differences, one batch of n + 1)
+    only where SLSQP asks for them (its line-search points need values only)."""
+
+    def __init__(self, problem: HoverProblem, rel_step: float) -> None:
+        self.problem, self.rel_step = problem, rel_step
+        self.key = self.dkey = None
+
+    def at(self, v: np.ndarray):
+        key = v.tobytes()
+        if key != self.key:
+            ev = Evaluation(self.problem, v)
+            self.J, self.c_eq, self.c_in = ev.J[0], ev.c_eq[0], ev.c_in[0]
+            self.key = key
+        return self
+
+    def d(self, v: np.ndarray):
+        key = v.tobytes()
+        if key != self.dkey:
+            pb = self.problem
+            h = self.rel_step * (pb.ub - pb.lb)
+            h = np.where(v + h <= pb.ub, h, -h)
+            ev = Evaluation(pb, np.vstack([v, v + np.diag(h)]))
+            self.J, self.c_eq, self.c_in, self.key = ev.J[0], ev.c_eq[0], ev.c_in[0], key
+            self.dJ = (ev.J[1:] - ev.J[0]) / h
+            self.dc_eq = ((ev.c_eq[1:] - ev.c_eq[0]) / h[:, None]).T
+            self.dc_in = ((ev.c_in[1:] - ev.c_in[0]) / h[:, None]).T
+            self.dkey = key
+        return self
+
+
+def solve_start(problem: HoverProblem, v0: np.ndarray, start_index: int = 0, max_iterations: int = 300,
+                ftol: float = 1e-12, rel_step: float = 1e-7) -> StartResult:
+    """One SLSQP run from v0 with batched forward-difference derivatives."""
+    from scipy.optimize import minimize
+
+    problem.check_start(v0)
+    cache = _Cache(problem, rel_step)
+    t0 = time.perf_counter()
+    res = minimize(
+        lambda v: cache.at(v).J, v0, jac=lambda v: cache.d(v).dJ, method="SLSQP",
+        bounds=list(zip(problem.lb, problem.ub)),
+        constraints=[{"type": "eq", "fun": lambda v: cache.at(v).c_eq, "jac": lambda v: cache.d(v).dc_eq},
+                     {"type": "ineq", "fun": lambda v: cache.at(v).c_in, "jac": lambda v: cache.d(v).dc_in}],
+        options={"maxiter": max_iterations, "ftol": ftol})
+    v = np.clip(res.x, problem.lb, problem.ub)
+    ev = Evaluation(problem, v)
+    return StartResult(start_index, v, float(ev.J[0]), float(ev.violation()[0]), float(ev.residual_x_m[0]),
+                       float(ev.residual_x_dot_mps[0]), int(res.nit), time.perf_counter() - t0, bool(res.success),
+                       str(res.message))
+
+
+def random_starts(problem: HoverProblem, n: int, seed: int, screen: int = 0, batch: int = 256) -> np.ndarray:
+    """n starts uniform in the bounds, moved onto the inequality constraints' feasible side.
+
+    With screen > n: draw ``screen`` candidates, evaluate them in batches and keep the n with the
+    lowest merit J + 10 x (scaled periodicity violation), so the SQP runs start near periodic
+    flight."""
+    rng = np.random.default_rng(seed)
+    V = _uniform(problem, max(n, screen), rng)
+    if screen <= n:
+        return V[:n]
+    merit = np.concatenate([_merit(Evaluation(problem, V[i:i + batch])) for i in range(0, len(V), batch)])
+    return V[np.argsort(merit)[:n]]
+
+
+def _merit(ev: "Evaluation") -> np.ndarray:
+    return ev.J + 10.0 * np.abs(ev.c_eq).sum(1)
+
+
+def _uniform(problem: HoverProblem, n: int, rng: np.random.Generator) -> np.ndarray:
+    V = problem.lb + rng.random((n, problem.n)) * (problem.ub - problem.lb)
+    idx = {name: i for i, name in enumerate(problem.names)}
+    for a, b, limit in (("phi_m", "phi_0", 75 * DEG), ("psi_m", "psi_0", 5 * DEG)):
+        total = V[:, idx[a]] + np.abs(V[:, idx[b]])
+        scale = np.minimum(1.0, limit / np.maximum(total, 1e-12))
+        V[:, idx[a]] *= scale
+        V[:, idx[b]] *= scale
+    return V
+
+
+def vector_from(problem: HoverProblem, scenario) -> np.ndarray:
+    """The decision vector of a hover scenario (e.g. Table 1), for --polish."""
+    kin, s0 = scenario.kinematics, scenario.state0
+    w, a = kin.right, kin.abdomen
+    values = {"beta": kin.beta, "f": kin.f, **{k: getattr(w, k) for k in WingStroke.__dataclass_fields__},
+              **{k: getattr(a, k) for k in AbdomenStroke.__dataclass_fields__},
+              "x_dot_1": s0.x_dot[0, 0], "x_dot_2": s0.x_dot[0, 1], "x_dot_3": s0.x_dot[0, 2],
+              "theta_B": float(np.arctan2(s0.R[0, 0, 2], s0.R[0, 0, 0])), "Omega_2": s0.Omega[0, 1]}
+    return np.array([float(np.asarray(values[n]).reshape(-1)[0]) for n in problem.names])

@@ -1,0 +1,108 @@
+"""The hover problem (model.md §7): the objective and constraints on the Table 1 orbits, the
+shipped optimized orbits, bounds and starts refused by name."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fwuav_sim.hover import CONSTRAINT_SCALES, Evaluation, HoverProblem, random_starts, vector_from
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.scenario import load_scenario
+
+PUBLISHED = {"varying": ("hover_abdomen", 0.078708), "fixed": ("hover_no_abdomen", 0.088974)}
+
+
+@pytest.mark.parametrize("abdomen", ["varying", "fixed"])
+def test_objective_and_constraints_on_table1(abdomen):
+    name, J = PUBLISHED[abdomen]
+    problem = HoverProblem(abdomen=abdomen)
+    ev = Evaluation(problem, vector_from(problem, load_scenario(name)))
+    assert ev.J[0] == pytest.approx(J, rel=0.01)
+    # Table 1 as published closes to 6e-7 m / 4e-5 m/s (with undulation) at 200 substeps; the 1e-5 m/s
+    # floor is for the orbits this optimizer reports (test_shipped_orbits_are_periodic...)
+    assert ev.residual_x_m[0] < 1e-6 and ev.residual_x_dot_mps[0] < 1e-4
+    assert np.all(ev.c_in[0] >= 0.0)
+    assert problem.n == (20 if abdomen == "varying" else 18)
+
+
+@pytest.mark.parametrize("name, variant, abdomen, J_max", [
+    ("orbit_paper_varying", "paper", "varying", 0.0787),
+    ("orbit_paper_fixed", "paper", "fixed", 0.0890),
+    ("orbit_consistent_varying", "consistent", "varying", None),
+    ("orbit_consistent_fixed", "consistent", "fixed", None),
+])
+def test_shipped_orbits_are_periodic_and_record_their_J(name, variant, abdomen, J_max):
+    """Each shipped orbit, simulated afresh at its own substeps, closes after one period; its J is
+    the recorded one, and the paper-model orbits beat the published J."""
+    import yaml
+
+    from fwuav_sim.scenario import resolve
+
+    sc = load_scenario(name)
+    record = yaml.safe_load(resolve(name).read_text())["orbit"]
+    assert sc.model.aero.variant == variant and record["abdomen"] == abdomen
+    tr = simulate(sc.model, sc.kinematics, sc.state0, 1, sc.substeps_per_period)
+    assert np.linalg.norm(tr.x[0, -1] - tr.x[0, 0]) < 1e-6
+    assert np.linalg.norm(tr.x_dot[0, -1] - tr.x_dot[0, 0]) < 1e-5
+    problem = HoverProblem(variant=variant, abdomen=abdomen)
+    ev = Evaluation(problem, vector_from(problem, sc))
+    assert ev.J[0] == pytest.approx(record["J"], rel=1e-9)
+    if J_max is not None:
+        assert ev.J[0] <= J_max
+
+
+def test_undulation_lowers_J_on_the_shipped_orbits():
+    from fwuav_sim.sensitivity import hover_cost
+
+    assert hover_cost(load_scenario("orbit_paper_varying")) < hover_cost(load_scenario("orbit_paper_fixed"))
+
+
+@pytest.mark.parametrize("lower, upper, message", [
+    ({"phi_m": 1.0}, {"phi_m": 0.5}, "phi_m: infeasible bounds [1, 0.5]"),
+    ({"f": 12.0}, {}, "f: infeasible bounds"),
+    ({"nope": 1.0}, {}, "nope: not a decision variable"),
+])
+def test_infeasible_bounds_are_refused_by_name(lower, upper, message):
+    with pytest.raises(ParameterError, match=message.replace("[", r"\[")):
+        HoverProblem(lower=lower, upper=upper)
+
+
+def test_start_outside_the_bounds_is_refused_by_name():
+    problem = HoverProblem()
+    v = vector_from(problem, load_scenario("hover_abdomen"))
+    v[problem.names.index("theta_B")] = 1.2
+    with pytest.raises(ParameterError, match=r"theta_B: start value 1.2 is outside its bounds \[0, 0.785398\]"):
+        problem.check_start(v)
+
+
+def test_random_starts_respect_bounds_and_inequalities():
+    problem = HoverProblem()
+    V = random_starts(problem, 64, seed=3)
+    assert np.all(V >= problem.lb) and np.all(V <= problem.ub)
+    ev = Evaluation(problem, V[:8])
+    assert np.all(ev.c_in >= -1e-12)
+    np.testing.assert_array_equal(random_starts(problem, 64, seed=3), V)  # the seed repeats the run
+
+
+def test_constraint_scaling_is_the_published_one():
+    assert list(CONSTRAINT_SCALES) == [1.0, 1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3]
+
+
+def test_polish_from_a_start_outside_the_bounds_is_refused(tmp_path, capsys):
+    import argparse
+
+    import yaml
+
+    from fwuav_sim import hover_cli
+    from fwuav_sim.scenario import resolve
+
+    doc = yaml.safe_load(resolve("hover_abdomen").read_text())
+    doc["initial_state"]["Omega"] = [0.0, -7.0, 0.0]
+    path = tmp_path / "outside.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    args = argparse.Namespace(variant="paper", abdomen="varying", polish=str(path), starts=1, seed=0, workers=1,
+                              time_limit=1.0, max_iterations=1, screen=0, output=str(tmp_path / "o.yaml"))
+    assert hover_cli.main(args) == 2
+    assert "Omega_2: start value -7 is outside its bounds [-5, 5]" in capsys.readouterr().err
+    assert not (tmp_path / "o.yaml").exists()
