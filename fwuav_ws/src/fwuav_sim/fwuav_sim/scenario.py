@@ -21,7 +21,6 @@ from typing import Any
 import numpy as np
 import yaml
 
-from .model.aerodynamics import AeroConfig
 from .model.kinematics import AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
 from .model.lie import axis_rotation, project_to_so3, rotation_error
 from .model.params import ParameterError

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from fwuav_sim.model.dynamics import Config, J_g, K_g, f_g, potential_energy
 from fwuav_sim.model.lie import expm_so3, rotation_error

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
 from fwuav_sim.model.integrator import CG4, step
 from fwuav_sim.model.lie import expm_so3, hat
