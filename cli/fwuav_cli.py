@@ -122,6 +122,8 @@ def _hover_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-iterations", type=int, default=150, help="SQP iterations per start")
     p.add_argument("--screen", type=int, default=4096,
                    help="random candidates evaluated (batched) to pick the starts with the lowest merit")
+    p.add_argument("--polish-top", type=int, default=3,
+                   help="after the starts, re-converge the best N nearly periodic results (default 3)")
     p.add_argument("--polish", metavar="ORBIT.yaml", help="re-converge from this orbit instead of random starts")
     p.add_argument("-o", "--output", required=True, help="orbit scenario file to write")
     p.set_defaults(func=lambda a: _run("fwuav_sim.hover_cli", a))

@@ -69,6 +69,20 @@ def multistart(problem: HoverProblem, starts: np.ndarray, workers: int, time_lim
     return results, cut
 
 
+def polish_best(problem: HoverProblem, results: list[StartResult], n: int, max_iterations: int) -> list[StartResult]:
+    """Second phase: re-run SLSQP from the n lowest-J results that are nearly periodic (scaled
+    violation < 1e-3), to tight tolerances; the first phase stops at its iteration limit."""
+    near = sorted((r for r in results if r.violation < 1e-3), key=lambda r: r.J)[:n]
+    out = []
+    for r in near:
+        p = solve_start(problem, r.v, r.start_index, max_iterations=max_iterations)
+        p.message = f"polished: {p.message}"
+        print(f"  polish of start {r.start_index}: J {r.J:.6f} -> {p.J:.6f}, violation {p.violation:.1e}, "
+              f"{p.iterations} iterations, {p.wall_s:.0f} s", file=sys.stderr, flush=True)
+        out.append(p)
+    return out
+
+
 def orbit_document(problem: HoverProblem, r: StartResult, record: dict) -> dict:
     """The orbit as a scenario document (model.md §7 layout) with its J, residuals and record."""
     kin, s0 = unpack(problem, r.v[None])
@@ -101,7 +115,8 @@ def main(args) -> int:
             if args.starts < 1 or args.workers < 1:
                 raise ParameterError("starts, workers: must be >= 1")
             starts = random_starts(problem, args.starts, args.seed, screen=args.screen)
-            record = {"starts": args.starts, "seed": args.seed, "workers": args.workers, "screened": args.screen}
+            record = {"starts": args.starts, "seed": args.seed, "workers": args.workers, "screened": args.screen,
+                      "polished_best": args.polish_top}
     except (ParameterError, ScenarioError) as exc:
         print(f"fwuav hover: {exc}", file=sys.stderr)
         return 2
@@ -112,6 +127,8 @@ def main(args) -> int:
         results, cut = [solve_start(problem, starts[0], 0, max_iterations=args.max_iterations)], False
     else:
         results, cut = multistart(problem, starts, args.workers, args.time_limit * 60.0, args.max_iterations)
+    if not args.polish and args.polish_top > 0:
+        results += polish_best(problem, results, args.polish_top, args.max_iterations * 2)
     feasible = [r for r in results if r.violation < FEASIBLE]
     wall = time.perf_counter() - t0
     if not feasible:

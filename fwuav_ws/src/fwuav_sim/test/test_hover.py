@@ -102,6 +102,7 @@ def test_polish_from_a_start_outside_the_bounds_is_refused(tmp_path, capsys):
     path = tmp_path / "outside.yaml"
     path.write_text(yaml.safe_dump(doc))
     args = argparse.Namespace(variant="paper", abdomen="varying", polish=str(path), starts=1, seed=0, workers=1,
+                              polish_top=0,
                               time_limit=1.0, max_iterations=1, screen=0, output=str(tmp_path / "o.yaml"))
     assert hover_cli.main(args) == 2
     assert "Omega_2: start value -7 is outside its bounds [-5, 5]" in capsys.readouterr().err
