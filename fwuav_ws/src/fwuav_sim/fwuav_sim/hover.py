@@ -7,11 +7,15 @@ fixed). Objective J = 1e4 int_0^T |E| dt + 1e3 int_0^T |dE/dt| dt on the 201 poi
 integral is the total variation of E). Constraints: phi_m + |phi_0| <= 75 deg, psi_m + |psi_0|
 <= 5 deg, and one-period periodicity. Plain numpy/scipy, no ROS.
 
-Periodicity: symmetric wings exert no lateral force, roll or yaw moment, so from x(0) = 0,
-R(0) = exp(theta_B e2) and Omega(0) = (0, Omega_2, 0) the flight stays in the x1-x3 plane and
-x_dot_2 stays constant. The constraints that are not identically satisfied are kept, scaled as
-published: x(T) - x(0) (3) [m], 1e-2 x the pitch change of R [rad], 1e-1 x (x_dot_1, x_dot_3)
-changes [m/s], 1e-3 x the Omega_2 change [rad/s]. x_2(T) - x_2(0) = T x_dot_2 forces x_dot_2 = 0.
+Periodicity: symmetric wings on a body with x(0) = 0, R(0) = exp(theta_B e2), x_dot_2(0) = 0 and
+Omega(0) = (0, Omega_2, 0) exert no lateral force, roll or yaw moment, so the flight stays in the
+x1-x3 plane and the lateral periodicity constraints hold identically (their gradients vanish,
+which makes SLSQP's subproblem singular). x_dot_2(0) stays a decision variable, as published, with
+the equality x_dot_2(0) = 0 in place of those lateral constraints; without it SLSQP found
+non-planar "orbits" (x_dot_2 = 0.13 m/s) that close in x but tumble in roll and yaw. The kept
+constraints, scaled as published: x1, x3 (T) - (0) [m], 1e-2 x the pitch change of R [rad],
+1e-1 x (x_dot_1, x_dot_3) changes [m/s], 1e-3 x the Omega_2 change [rad/s], and x_dot_2(0) [m/s].
+A reported orbit must also meet the floors on the full residuals (ORBIT_X_M, ORBIT_X_DOT_MPS).
 """
 from __future__ import annotations
 
@@ -41,8 +45,10 @@ VARIABLES: list[tuple[str, float, float]] = [
     ("f", 0.85 * F_NOMINAL_HZ, 1.15 * F_NOMINAL_HZ), ("theta_B", 0.0, np.pi / 4), ("Omega_2", -5.0, 5.0),
 ]
 FIXED_ABDOMEN_DROPS = ("theta_A_m", "theta_A_a")  #: abdomen fixed at theta_A_0
-CONSTRAINT_SCALES = np.array([1.0, 1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3])
-CONSTRAINT_NAMES = ("x1", "x2", "x3", "theta_B", "x_dot_1", "x_dot_3", "Omega_2")
+CONSTRAINT_SCALES = np.array([1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3, 1.0])
+CONSTRAINT_NAMES = ("x1", "x3", "theta_B", "x_dot_1", "x_dot_3", "Omega_2", "x_dot_2(0)")
+ORBIT_X_M, ORBIT_X_DOT_MPS = 1e-6, 1e-5  #: largest full one-period residuals of a reported orbit
+ORBIT_TOL = 1e-7  #: largest scaled constraint violation of a reported orbit
 PENALTY = 1e3  #: J and constraint values of a trajectory that leaves the (wide) envelope
 
 
@@ -141,7 +147,7 @@ class Evaluation:
         pitch = np.arctan2(end.R[:, 0, 2], end.R[:, 0, 0]) - np.arctan2(s0.R[:, 0, 2], s0.R[:, 0, 0])
         dv = end.x_dot - s0.x_dot
         dw = end.Omega - s0.Omega
-        raw = np.column_stack([dx, pitch, dv[:, 0], dv[:, 2], dw[:, 1]])
+        raw = np.column_stack([dx[:, 0], dx[:, 2], pitch, dv[:, 0], dv[:, 2], dw[:, 1], s0.x_dot[:, 1]])
         self.c_eq = raw * CONSTRAINT_SCALES
         d = _values(problem, V)
         self.c_in = np.column_stack([75 * DEG - d["phi_m"] - np.abs(d["phi_0"]),
@@ -158,6 +164,11 @@ class Evaluation:
         """Largest scaled constraint violation per vector (B,)."""
         return np.maximum(np.abs(self.c_eq).max(1), np.maximum(-self.c_in, 0.0).max(1))
 
+    def is_orbit(self, tol: float) -> np.ndarray:
+        """Scaled violation below tol and the full residuals (all of x, x_dot, Omega) below the floors."""
+        return ((self.violation() < tol) & (self.residual_x_m < ORBIT_X_M)
+                & (self.residual_x_dot_mps < ORBIT_X_DOT_MPS) & (self.residual_Omega_radps < 1e-3))
+
 
 @dataclass
 class StartResult:
@@ -169,6 +180,7 @@ class StartResult:
     violation: float
     residual_x_m: float
     residual_x_dot_mps: float
+    orbit: bool
     iterations: int
     wall_s: float
     success: bool
@@ -223,8 +235,8 @@ def solve_start(problem: HoverProblem, v0: np.ndarray, start_index: int = 0, max
     v = np.clip(res.x, problem.lb, problem.ub)
     ev = Evaluation(problem, v)
     return StartResult(start_index, v, float(ev.J[0]), float(ev.violation()[0]), float(ev.residual_x_m[0]),
-                       float(ev.residual_x_dot_mps[0]), int(res.nit), time.perf_counter() - t0, bool(res.success),
-                       str(res.message))
+                       float(ev.residual_x_dot_mps[0]), bool(ev.is_orbit(ORBIT_TOL)[0]), int(res.nit),
+                       time.perf_counter() - t0, bool(res.success), str(res.message))
 
 
 def random_starts(problem: HoverProblem, n: int, seed: int, screen: int = 0, batch: int = 256) -> np.ndarray:

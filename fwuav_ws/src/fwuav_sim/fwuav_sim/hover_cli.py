@@ -15,8 +15,6 @@ from .hover import HoverProblem, StartResult, random_starts, solve_start, vector
 from .model.params import ParameterError
 from .scenario import ScenarioError, load_scenario
 
-FEASIBLE = 1e-7  #: largest scaled constraint violation of a reported orbit
-
 
 def _worker_init() -> None:
     import numba
@@ -62,7 +60,7 @@ def multistart(problem: HoverProblem, starts: np.ndarray, workers: int, time_lim
                 results.append(r)
                 print(f"  start {r.start_index}: J {r.J:.6f}, violation {r.violation:.1e}, {r.iterations} iterations, "
                       f"{r.wall_s:.0f} s, {r.message}", file=sys.stderr, flush=True)
-                if r.violation < FEASIBLE and (best is None or r.J < best.J):
+                if r.orbit and (best is None or r.J < best.J):
                     best = r
             _progress(len(results), len(starts), best, t0)
     print(file=sys.stderr)
@@ -129,7 +127,7 @@ def main(args) -> int:
         results, cut = multistart(problem, starts, args.workers, args.time_limit * 60.0, args.max_iterations)
     if not args.polish and args.polish_top > 0:
         results += polish_best(problem, results, args.polish_top, args.max_iterations * 2)
-    feasible = [r for r in results if r.violation < FEASIBLE]
+    feasible = [r for r in results if r.orbit]
     wall = time.perf_counter() - t0
     if not feasible:
         print(f"fwuav hover: no start converged to a periodic orbit ({len(results)} tried, {wall:.0f} s)",

@@ -86,7 +86,7 @@ def test_random_starts_respect_bounds_and_inequalities():
 
 
 def test_constraint_scaling_is_the_published_one():
-    assert list(CONSTRAINT_SCALES) == [1.0, 1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3]
+    assert list(CONSTRAINT_SCALES) == [1.0, 1.0, 1e-2, 1e-1, 1e-1, 1e-3, 1.0]
 
 
 def test_polish_from_a_start_outside_the_bounds_is_refused(tmp_path, capsys):
@@ -107,3 +107,14 @@ def test_polish_from_a_start_outside_the_bounds_is_refused(tmp_path, capsys):
     assert hover_cli.main(args) == 2
     assert "Omega_2: start value -7 is outside its bounds [-5, 5]" in capsys.readouterr().err
     assert not (tmp_path / "o.yaml").exists()
+
+
+def test_lateral_velocity_is_not_an_orbit():
+    """x_dot_2(0) != 0 breaks the lateral symmetry: the equality refuses it, and the full
+    residuals (roll and yaw rates) show the flight is not periodic."""
+    problem = HoverProblem()
+    v = vector_from(problem, load_scenario("hover_abdomen"))
+    v[problem.names.index("x_dot_2")] = 0.1
+    ev = Evaluation(problem, v)
+    assert ev.c_eq[0, -1] == pytest.approx(0.1)
+    assert not ev.is_orbit(1e-7)[0]
