@@ -16,12 +16,13 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from fwuav_sim.bag import decoded
 from fwuav_sim.launch import NodeProcess, loopback_env
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.plot import load_series
-from fwuav_sim.scenario import load_scenario
+from fwuav_sim.scenario import load_scenario, resolve
 
 from .problem import W_X
 
@@ -35,7 +36,20 @@ def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else 30 + os.getpid() % 60
 
 
-def fly_closed_loop(out: Path, periods: int, variant: str, mpc_params: dict) -> dict:
+def demo_scenario(out: Path, variant: str, periods: int) -> Path:
+    """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
+    the controller's) with the paper's initial state; written next to the results."""
+    doc = yaml.safe_load(resolve(REFERENCE[variant]).read_text())
+    doc.pop("orbit", None)
+    doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
+    doc["simulation"] = {"periods": periods, "substeps_per_period": 100}
+    path = out / "scenario.yaml"
+    path.write_text(f"# ./fwuav demo: {INITIAL} initial state on the {REFERENCE[variant]} kinematics\n"
+                    + yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict) -> dict:
     """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes."""
     env = loopback_env(_domain())
     logs = out / "logs"
@@ -49,7 +63,7 @@ def fly_closed_loop(out: Path, periods: int, variant: str, mpc_params: dict) -> 
         mpc.wait_for("mpc ready")
         budget = float(mpc_params.get("time_budget_s", 10.0))
         sim = NodeProcess("fwuav_sim.sim_node", {
-            "scenario": INITIAL, "variant": variant, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
+            "scenario": str(scenario), "variant": variant, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
             "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold"},
             env, logs / "sim.log")
         procs.append(sim)
@@ -106,18 +120,13 @@ def main(args) -> int:
           f"output {out}", flush=True)
     mpc_params = {"time_budget_s": args.time_budget}
     t0 = time.perf_counter()
-    run = fly_closed_loop(out, periods, variant, mpc_params)
+    scenario = demo_scenario(out, variant, periods)
+    run = fly_closed_loop(out, scenario, periods, variant, mpc_params)
     wall = time.perf_counter() - t0
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
     ctrl = load_series(out / "bag")
-    sc = load_scenario(INITIAL)
-    if variant != sc.model.aero.variant:
-        from dataclasses import replace
-
-        from fwuav_sim.model.simulate import make_model
-
-        sc = replace(sc, model=make_model(variant, sc.model.aero.n_stations))
+    sc = load_scenario(str(scenario))
     S = sc.substeps_per_period
     free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
     n_free = int(free.n_valid[0])
