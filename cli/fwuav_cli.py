@@ -118,7 +118,8 @@ def _hover_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--starts", type=int, default=20, help="random starts (default 20)")
     p.add_argument("--seed", type=int, default=0, help="seed of the random starts (recorded in the output)")
     p.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="worker processes")
-    p.add_argument("--time-limit", type=float, default=30.0, help="minutes; no new start after it (default 30)")
+    p.add_argument("--time-limit", type=float, default=30.0,
+                   help="minutes; no new start or polish after it (default 30)")
     p.add_argument("--max-iterations", type=int, default=150, help="SQP iterations per start")
     p.add_argument("--screen", type=int, default=4096,
                    help="random candidates evaluated (batched) to pick the starts with the lowest merit")

@@ -67,12 +67,17 @@ def multistart(problem: HoverProblem, starts: np.ndarray, workers: int, time_lim
     return results, cut
 
 
-def polish_best(problem: HoverProblem, results: list[StartResult], n: int, max_iterations: int) -> list[StartResult]:
+def polish_best(problem: HoverProblem, results: list[StartResult], n: int, max_iterations: int,
+                deadline: float) -> list[StartResult]:
     """Second phase: re-run SLSQP from the n lowest-J results that are nearly periodic (scaled
-    violation < 1e-3), to tight tolerances; the first phase stops at its iteration limit."""
+    violation < 1e-3), to tight tolerances; the first phase stops at its iteration limit. No
+    polish starts after ``deadline`` (time.perf_counter())."""
     near = sorted((r for r in results if r.violation < 1e-3), key=lambda r: r.J)[:n]
     out = []
     for r in near:
+        if time.perf_counter() > deadline:
+            print("  time limit: no further polish", file=sys.stderr, flush=True)
+            break
         p = solve_start(problem, r.v, r.start_index, max_iterations=max_iterations)
         p.message = f"polished: {p.message}"
         print(f"  polish of start {r.start_index}: J {r.J:.6f} -> {p.J:.6f}, violation {p.violation:.1e}, "
@@ -126,7 +131,8 @@ def main(args) -> int:
     else:
         results, cut = multistart(problem, starts, args.workers, args.time_limit * 60.0, args.max_iterations)
     if not args.polish and args.polish_top > 0:
-        results += polish_best(problem, results, args.polish_top, args.max_iterations * 2)
+        results += polish_best(problem, results, args.polish_top, args.max_iterations * 2,
+                               t0 + args.time_limit * 60.0)
     feasible = [r for r in results if r.orbit]
     wall = time.perf_counter() - t0
     if not feasible:
