@@ -12,13 +12,11 @@ import sys
 from dataclasses import replace
 
 import numpy as np
-import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 
 from fwuav_msgs.msg import ControllerStatus
 from fwuav_sim import node_runtime, ros_io
-from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import BodyState, make_model
 from fwuav_sim.node_runtime import Param
 from fwuav_sim.ros_io import stamp
@@ -109,17 +107,7 @@ class MpcNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    stop = node_runtime.init(argv if argv is not None else sys.argv)
-    try:
-        node = MpcNode()
-    except (ParameterError, ScenarioError) as exc:
-        rclpy.try_shutdown()
-        return node_runtime.fail("mpc_node", f"invalid parameter: {exc}")
-    try:
-        return node.run(stop)
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return node_runtime.run_node(argv, "mpc_node", MpcNode, (ScenarioError,))
 
 
 if __name__ == "__main__":

@@ -90,3 +90,21 @@ def spin_for(executor, seconds: float, done=None, stop: StopFlag | None = None) 
         if left <= 0:
             break
         executor.spin_once(timeout_sec=min(left, 0.05))
+
+
+def run_node(argv: list[str] | None, name: str, factory, errors: tuple = ()) -> int:
+    """The main() of a node with ``run(stop) -> int``: start rclpy, build the node (invalid
+    parameters -> exit 2 with the message), run it, always shut down."""
+    from .model.params import ParameterError
+
+    stop = init(argv if argv is not None else sys.argv)
+    try:
+        node = factory()
+    except (ParameterError, *errors) as exc:
+        rclpy.try_shutdown()
+        return fail(name, f"invalid parameter: {exc}")
+    try:
+        return node.run(stop)
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()

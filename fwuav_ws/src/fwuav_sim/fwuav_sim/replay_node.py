@@ -10,7 +10,6 @@ from __future__ import annotations
 import sys
 import time
 
-import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -107,17 +106,7 @@ class ReplayNode(Node):
 
 
 def main(argv: list[str] | None = None) -> int:
-    stop = node_runtime.init(argv if argv is not None else sys.argv)
-    try:
-        node = ReplayNode()
-    except (ParameterError, BagError) as exc:
-        rclpy.try_shutdown()
-        return node_runtime.fail("replay_node", f"invalid parameter: {exc}")
-    try:
-        return node.run(stop)
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return node_runtime.run_node(argv, "replay_node", ReplayNode, (BagError,))
 
 
 if __name__ == "__main__":

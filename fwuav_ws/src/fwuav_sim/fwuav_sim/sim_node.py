@@ -12,14 +12,12 @@ import sys
 import time
 
 import numpy as np
-import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 
 from . import node_runtime, ros_io
 from .geometry import body_dimensions, butterfly
 from .model.kinematics import joint_motion
-from .model.params import ParameterError
 from .model.simulate import make_model
 from .node_runtime import Param
 from .scenario import ScenarioError, load_scenario
@@ -204,17 +202,7 @@ def _with_variant(scenario, variant: str):
 
 
 def main(argv: list[str] | None = None) -> int:
-    stop = node_runtime.init(argv if argv is not None else sys.argv)
-    try:
-        node = SimNode()
-    except (ParameterError, ScenarioError) as exc:
-        rclpy.try_shutdown()
-        return node_runtime.fail("sim_node", f"invalid parameter: {exc}")
-    try:
-        return node.run(stop)
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return node_runtime.run_node(argv, "sim_node", SimNode, (ScenarioError,))
 
 
 if __name__ == "__main__":
