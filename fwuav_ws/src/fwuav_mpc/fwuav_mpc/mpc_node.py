@@ -9,7 +9,6 @@ Prints one line per period: ``period P: ...``.
 from __future__ import annotations
 
 import sys
-from dataclasses import replace
 
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
@@ -17,10 +16,10 @@ from rclpy.node import Node
 
 from fwuav_msgs.msg import ControllerStatus
 from fwuav_sim import node_runtime, ros_io
-from fwuav_sim.model.simulate import BodyState, make_model
+from fwuav_sim.model.simulate import BodyState
 from fwuav_sim.node_runtime import Param
 from fwuav_sim.ros_io import stamp
-from fwuav_sim.scenario import ScenarioError, load_scenario
+from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 
 from .mpc import MpcSolver, SolverOptions
 from .problem import first_period_knots, problem_from, shifted
@@ -51,7 +50,7 @@ class MpcNode(Node):
         v = node_runtime.declare(self, PARAMS)
         orbit = load_scenario(v["reference"])
         if v["variant"]:
-            orbit = replace(orbit, model=make_model(v["variant"], orbit.model.aero.n_stations))
+            orbit = with_variant(orbit, v["variant"])
         self.problem = problem_from(orbit, n_s=v["n_s"], horizon_periods=v["horizon_periods"],
                                     substeps_per_period=v["substeps_per_period"], delta_bound_rad=v["delta_bound_rad"])
         self.solver = MpcSolver(self.problem, SolverOptions(max_iterations=v["max_iterations"],

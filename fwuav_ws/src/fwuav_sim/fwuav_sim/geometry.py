@@ -8,6 +8,7 @@ nu_i, model.md §2).
 from __future__ import annotations
 
 import json
+from pathlib import Path
 from typing import NamedTuple
 
 import numpy as np
@@ -33,7 +34,7 @@ class Butterfly(NamedTuple):
 
 def body_dimensions(path=MONARCH_JSON) -> dict[str, float]:
     """h_B, w_B, h_A, w_A [m] from the Monarch parameter file."""
-    data = json.loads(open(path).read())
+    data = json.loads(Path(path).read_text())
     return {k: float(data[k]) for k in ("h_B", "w_B", "h_A", "w_A")}
 
 

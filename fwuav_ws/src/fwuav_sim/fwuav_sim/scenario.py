@@ -172,6 +172,17 @@ def parse_scenario(text: str, source: str = "scenario") -> Scenario:
     return Scenario(model, kin, state0, periods, substeps, envelope, delta, text)
 
 
+def with_variant(scenario: Scenario, variant: str) -> Scenario:
+    """The scenario flown with another aerodynamic variant (same number of span stations)."""
+    from dataclasses import replace
+
+    try:
+        model = make_model(variant, scenario.model.aero.n_stations)
+    except ParameterError as exc:
+        raise ScenarioError(f"model.{exc}") from None
+    return replace(scenario, model=model)
+
+
 def resolve(name_or_path: str) -> Path:
     """A scenario file path, or the name of one shipped in the package's scenarios/."""
     p = Path(name_or_path)

@@ -18,9 +18,8 @@ from rclpy.node import Node
 from . import node_runtime, ros_io
 from .geometry import body_dimensions, butterfly
 from .model.kinematics import joint_motion
-from .model.simulate import make_model
 from .node_runtime import Param
-from .scenario import ScenarioError, load_scenario
+from .scenario import ScenarioError, load_scenario, with_variant
 from .session import RANGES, CommandError, Session, boundary_samples, check_command, settings_from
 
 PARAMS = [
@@ -52,7 +51,7 @@ class SimNode(Node):
         self.wait_subscribers, self.startup_timeout_s = values["wait_for_subscribers"], values["startup_timeout_s"]
         scenario = load_scenario(values["scenario"])
         if values["variant"]:
-            scenario = _with_variant(scenario, values["variant"])
+            scenario = with_variant(scenario, values["variant"])
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
         self.dims = body_dimensions()
@@ -193,12 +192,6 @@ class SimNode(Node):
     def _linger(self, stop, seconds: float = 0.5) -> None:
         """Keep serving briefly so reliable subscribers receive the last samples."""
         self._spin_for(seconds, stop=stop)
-
-
-def _with_variant(scenario, variant: str):
-    from dataclasses import replace
-
-    return replace(scenario, model=make_model(variant, scenario.model.aero.n_stations))
 
 
 def main(argv: list[str] | None = None) -> int:
