@@ -256,8 +256,9 @@ def test_a_directory_of_another_campaign_is_refused(reference):
 
 
 def test_short_mpc_campaign(tmp_path):
-    """Two runs, one period, one Gauss-Newton iteration per solve: the iteration limit binds (not the
-    wall clock), Delta stays in the box, and the worker's row is what a fresh process computes."""
+    """Two runs, one period, one Gauss-Newton iteration per descent (the solve's 1 + 2 extra starts, less
+    any start already descended from): the iteration limit binds (not the wall clock), Delta stays in
+    the box, and the worker's row is what a fresh process computes."""
     import pyarrow.parquet as pq
 
     out = tmp_path / "mpc"
@@ -266,7 +267,7 @@ def test_short_mpc_campaign(tmp_path):
     assert run.returncode == 0, run.stdout + run.stderr
     rows = pq.read_table(out / "runs.parquet").to_pylist()
     for r in rows:
-        assert r["solver_iterations"] == 1 and r["solver_unsuccessful"] == 0
+        assert 1 <= r["solver_iterations"] <= 3 and r["solver_unsuccessful"] == 0
         assert math.isfinite(r["solve_time_median_s"]) and r["solve_time_max_s"] >= r["solve_time_median_s"]
         assert -0.2 <= r["delta_min_rad"] < 0 < r["delta_max_rad"] <= 0.2
         here = fly_run_in_a_fresh_process(out / "campaign.json", r["run_id"], tmp_path)

@@ -3,6 +3,7 @@ The command is for period 0, the status is published, and the recorded flight is
 flight with exactly the commanded Delta."""
 from __future__ import annotations
 
+import re
 
 import numpy as np
 import pytest
@@ -48,7 +49,8 @@ def test_command_and_status_for_period_zero(closed_loop):
     assert status[0].iterations >= 1 and status[0].cost < status[0].cost_at_zero and status[0].message
     ratio = float(status[0].message.rsplit("= ", 1)[1].removesuffix(" T"))  # "...; solve 0.5 s = 5.9 T"
     assert ratio == pytest.approx(status[0].solve_time_s / 0.0851, rel=0.01, abs=0.01)
-    assert "WALL-CLOCK CAP" not in status[0].message and "1 Jacobians" in status[0].message
+    jacobians = int(re.search(r"(\d+) Jacobians", status[0].message).group(1))
+    assert "WALL-CLOCK CAP" not in status[0].message and 1 <= jacobians <= 3  # 1 per descent, 1 + 2 extra starts
     assert np.abs(np.asarray(cmds[0].delta)).max() > 0.0
     assert "period 0: J" in closed_loop["mpc"] and "refused" not in closed_loop["sim"]
 

@@ -19,15 +19,21 @@ fwuav_mpc:
     horizon_periods: 2
     # MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node sixth_control:=psi_m); docs/model.md §8 (a string)
     formulation: paper
+    # knot weights W_i of the cost: boundaries (1 at the period boundaries, 3e-4 inside; meets the issue-#11 errors) | paper (10^linspace(-0.5, 1, N_p)); docs/model.md §8.2 (a string)
+    weighting: boundaries
     # box bound on every Delta value [rad]; 0: the formulation's (0.2 paper, 0.25 authors) (a number in [0, 1.5])
     delta_bound_rad: 0.0
     # wall-clock safety cap of one solve [s]; flagged in the status when it binds (a number in [0.01, 3600])
     time_budget_s: 600.0
-    # work budget: Gauss-Newton iterations per solve (an integer in [0, 10000])
+    # work budget: Gauss-Newton iterations per descent (a solve is 1 + extra_starts descents) (an integer in [0, 10000])
     max_iterations: 40
-    # work budget: difference Jacobians per solve (an integer in [1, 1000])
+    # work budget: difference Jacobians per descent (an integer in [1, 1000])
     max_jacobians: 2
     # forward-difference step of the Jacobian [rad] (a number in [1e-09, 0.01])
     fd_step_rad: 0.0001
+    # work budget: descents besides the warm start (perturbed starts; the lowest J wins) (an integer in [0, 100])
+    extra_starts: 2
+    # seed of the perturbed starts (with the period index) (an integer in [0, 2147483647])
+    seed: 0
     # answer periods 0 .. periods-1 only; 0 = every period (an integer in [0, 10000000])
     periods: 0

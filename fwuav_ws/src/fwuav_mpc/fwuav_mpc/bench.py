@@ -39,7 +39,7 @@ def closed_loop(problem, options: SolverOptions, periods: int, initial: str = "p
     """Fly ``periods`` periods under MPC; the error at every boundary and every solve's record.
     The flight applies Delta as the problem's formulation does (its sixth control)."""
     solver = MpcSolver(problem, options)
-    session = Session(load_scenario(initial), SimSettings())
+    session = Session(load_scenario(initial), SimSettings(substeps_per_period=problem.substeps_per_period))
     errors = [float(weighted_error(problem, session.state, 0.0)[0])]
     solves, z = [], None
     for _ in range(periods):
@@ -48,7 +48,7 @@ def closed_loop(problem, options: SolverOptions, periods: int, initial: str = "p
         fly_period(session, first_period_knots(problem, r.z), problem.sixth)
         errors.append(float(weighted_error(problem, session.state, session.period_start_s)[0]))
         solves.append({"solve_time_s": r.solve_time_s, "cpu_time_s": r.cpu_time_s, "iterations": r.iterations,
-                       "jacobians": r.jacobians,
+                       "jacobians": r.jacobians, "starts": r.starts,
                        "rollouts": r.rollouts, "wall_cap_bound": r.wall_cap_bound, "message": r.message,
                        "cost": r.cost, "cost_at_zero": r.cost_at_zero, "z": r.z.tolist()})
     t = [s["solve_time_s"] for s in solves]
@@ -64,45 +64,58 @@ def _load() -> str:
 def mpc_section(args) -> dict:
     periods = int(getattr(args, "mpc_periods", 3))
     formulation = str(getattr(args, "formulation", "paper"))
-    problem = problem_from(load_scenario("hover_abdomen"), formulation=formulation)
+    orbit = load_scenario("hover_abdomen")
+    problem = problem_from(orbit, formulation=formulation)  # the default weighting ('boundaries')
+    paper_weights = problem_from(orbit, formulation=formulation, weighting="paper")
     T = problem.T_s
     legacy = dict(LEGACY_OPTIONS)
     if problem.delta_step_rad is not None:
         legacy["step_method"] = "cholesky"  # bvls takes a box only, not the per-interval limit
+    cases = {  # name -> (problem, options); the pre-#11 settings on the problem they solved then
+        "this solver": (problem, SolverOptions()),
+        "paper weights": (paper_weights, SolverOptions()),
+        "pre-#11": (paper_weights, SolverOptions(**legacy)),
+    }
     print(f"\nMPC closed loop, {periods} periods from the paper's initial state (108 variables, 2-period horizon, "
           f"100 substeps, in-process, formulation {formulation}); T = {T * 1e3:.1f} ms")
     runs, loads = {}, [_load()]
-    for name, opts in (("this solver", SolverOptions()), ("pre-#11 settings", SolverOptions(**legacy))):
-        print(f"  {name}: {opts}", flush=True)
-        runs[name] = closed_loop(problem, opts, periods)
+    for name, (pb, opts) in cases.items():
+        print(f"  {name}: weighting {pb.weighting}, {opts}", flush=True)
+        runs[name] = closed_loop(pb, opts, periods)
         loads.append(_load())
-    new, old = runs["this solver"], runs["pre-#11 settings"]
-    print(f"\n  {'boundary':>8} {'this solver':>12} {'pre-#11':>10}")
-    for p, (a, b) in enumerate(zip(new["errors"], old["errors"])):
-        print(f"  {str(p) + 'T':>8} {a:>12.4f} {b:>10.4f}")
-    print(f"\n  {'period':>6} {'solve [s]':>10} {'cpu [s]':>8} {'solve/T':>8} {'it':>4} {'jac':>4}   "
-          f"{'pre-#11 [s]':>11} {'cpu [s]':>8} {'it':>4} {'jac':>4}")
-    for p, (a, b) in enumerate(zip(new["solves"], old["solves"])):
-        print(f"  {p:>6} {a['solve_time_s']:>10.3f} {a['cpu_time_s']:>8.3f} {a['solve_time_s'] / T:>8.1f} "
-              f"{a['iterations']:>4} {a['jacobians']:>4}   {b['solve_time_s']:>11.3f} {b['cpu_time_s']:>8.3f} "
-              f"{b['iterations']:>4} {b['jacobians']:>4}"
-              + ("  WALL-CLOCK CAP" if a["wall_cap_bound"] else "") + ("  (pre-#11: wall budget)" if b["wall_cap_bound"] else ""))
+    names = list(cases)
+    print("\n  weighted error at the boundaries\n  " + f"{'boundary':>8}" + "".join(f" {n:>14}" for n in names))
+    for p in range(periods + 1):
+        print(f"  {str(p) + 'T':>8}" + "".join(f" {runs[n]['errors'][p]:>14.4f}" for n in names))
+    print("\n  solve time per period [s] (CPU s, all threads; descents; Jacobians)")
+    print(f"  {'period':>6}" + "".join(f" {n:>26}" for n in names))
+    for p in range(periods):
+        cells = []
+        for n in names:
+            s = runs[n]["solves"][p]
+            cell = f"{s['solve_time_s']:.3f} ({s['cpu_time_s']:.3f}; {s['starts']}; {s['jacobians']})"
+            cells.append(cell + ("!" if s["wall_cap_bound"] else ""))
+        print(f"  {p:>6}" + "".join(f" {c:>26}" for c in cells))
+    print("  (! the wall-clock cap bound: the pre-#11 settings had a 10 s wall-time budget)")
+    new, old = runs["this solver"], runs["pre-#11"]
     speedup_med = old["solve_time_median_s"] / new["solve_time_median_s"]
     speedup_max = old["solve_time_max_s"] / new["solve_time_max_s"]
     rtf = T / new["solve_time_max_s"]
-    print(f"\n  solve time median {new['solve_time_median_s']:.3f} s ({new['solve_time_median_s'] / T:.1f} T), "
-          f"max {new['solve_time_max_s']:.3f} s; pre-#11 median {old['solve_time_median_s']:.3f} s, "
-          f"max {old['solve_time_max_s']:.3f} s: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster "
-          f"(floor: median <= 1 s); CPU time per solve (all threads) median {new['cpu_time_median_s']:.3f} s, "
-          f"pre-#11 {old['cpu_time_median_s']:.3f} s")
+    for n in names:
+        r = runs[n]
+        print(f"  {n}: solve time median {r['solve_time_median_s']:.3f} s ({r['solve_time_median_s'] / T:.1f} T), "
+              f"max {r['solve_time_max_s']:.3f} s, CPU median {r['cpu_time_median_s']:.3f} s")
+    print(f"  this solver vs pre-#11: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster (floor: median <= 1 s)")
     print(f"  free-running real time: this controller solves from the measured boundary state, so against a "
           f"free-running simulator (which does not wait) every command arrives after its period began, at any "
-          f"real-time factor (lock-step is required; measured: at 0.02x every command was refused and the flight "
-          f"diverged). Solving one period ahead would need period 0 solved before the simulator starts (from "
-          f"the uncontrolled state at 1T even the Delta = 0 prediction diverges) and could then hold up to "
-          f"T / max solve = {rtf:.3f}x")
+          f"real-time factor (lock-step is required). Solving one period ahead would need period 0 solved before "
+          f"the simulator starts and could then hold up to T / max solve = {rtf:.3f}x")
     print(f"  load average before / after each run: {' | '.join(loads)}")
-    result = {"periods": periods, "formulation": formulation, "T_s": T, "loadavg": loads, "this_solver": new, "pre_11_settings": old,
-              "speedup_median": speedup_med, "speedup_max": speedup_max, "realtime_factor_held": None, "realtime_factor_held_reason": "solves from the measured boundary state: late against a free-running simulator at any factor", "realtime_factor_one_period_ahead_bound": rtf,
-              "options": {"this_solver": repr(SolverOptions()), "pre_11_settings": repr(SolverOptions(**legacy))}}
+    result = {"periods": periods, "formulation": formulation, "T_s": T, "loadavg": loads,
+              "this_solver": new, "paper_weights": runs["paper weights"], "pre_11_settings": old,
+              "speedup_median": speedup_med, "speedup_max": speedup_max, "realtime_factor_held": None,
+              "realtime_factor_held_reason": "solves from the measured boundary state: late against a free-running "
+                                             "simulator at any factor",
+              "realtime_factor_one_period_ahead_bound": rtf,
+              "options": {n: f"weighting {pb.weighting}, {opts!r}" for n, (pb, opts) in cases.items()}}
     return result  # ./fwuav bench --json writes it

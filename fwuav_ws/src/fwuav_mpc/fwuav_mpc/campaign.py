@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .problem import REFERENCE
+from .problem import REFERENCE, WEIGHTINGS
 
 CONTROLLERS = ("mpc", "open-loop")
 BLOCKS = ("x", "theta", "x_dot", "Omega")
@@ -73,6 +73,7 @@ class CampaignConfig:
     seed: int
     tolerance: float  #: stabilised: weighted error at the last boundary <= tolerance
     mpc_iterations: int
+    weighting: str = WEIGHTINGS[0]  #: the MPC cost's knot weights (problem.py)
 
     def to_json(self) -> dict:
         d = asdict(self)
@@ -83,6 +84,7 @@ class CampaignConfig:
     def from_json(d: dict) -> "CampaignConfig":
         d = dict(d)
         d["block_sizes"], d["scales"] = tuple(d["block_sizes"]), tuple(d["scales"])
+        d.setdefault("weighting", "paper")  # a campaign written before the weighting was a setting used the paper's
         return CampaignConfig(**d)
 
 
@@ -99,7 +101,8 @@ def orbit_block_maxima(variant: str) -> tuple[float, float, float, float]:
 
 
 def make_config(preset: str, scales=None, periods: int = 12, controller: str = "mpc", variant: str = "paper",
-                seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40) -> CampaignConfig:
+                seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
+                weighting: str = WEIGHTINGS[0]) -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
     if preset not in PRESETS:
         raise CampaignError(f"--preset {preset!r}: unknown (known: {', '.join(PRESETS)})")
@@ -121,9 +124,11 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
         raise CampaignError(f"--tolerance {tolerance!r}: expected a finite number > 0")
     if not isinstance(mpc_iterations, int) or mpc_iterations < 1:
         raise CampaignError(f"--mpc-iterations {mpc_iterations!r}: expected an integer >= 1")
+    if weighting not in WEIGHTINGS:
+        raise CampaignError(f"--weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
-                          float(tolerance), mpc_iterations)
+                          float(tolerance), mpc_iterations, weighting)
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
@@ -151,9 +156,9 @@ def perturbed_state(state0, d: np.ndarray):
 _CACHE: dict = {}
 
 
-def _reference(variant: str, mpc_iterations: int):
+def _reference(variant: str, mpc_iterations: int, weighting: str):
     """(orbit scenario, problem, solver) per worker process, built once."""
-    key = (variant, mpc_iterations)
+    key = (variant, mpc_iterations, weighting)
     if key not in _CACHE:
         from fwuav_sim.scenario import load_scenario
 
@@ -161,7 +166,7 @@ def _reference(variant: str, mpc_iterations: int):
         from .problem import problem_from
 
         orbit = load_scenario(REFERENCE[variant])
-        problem = problem_from(orbit)
+        problem = problem_from(orbit, weighting=weighting)
         solver = MpcSolver(problem, SolverOptions(max_iterations=mpc_iterations, time_budget_s=HUGE_BUDGET_S))
         _CACHE[key] = (orbit, problem, solver)
     return _CACHE[key]
@@ -174,7 +179,7 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     from .problem import first_period_knots, shifted, weighted_error
 
     cfg, run_id = item
-    orbit, problem, solver = _reference(cfg.variant, cfg.mpc_iterations)
+    orbit, problem, solver = _reference(cfg.variant, cfg.mpc_iterations, cfg.weighting)
     k = run_id % len(cfg.scales)
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)

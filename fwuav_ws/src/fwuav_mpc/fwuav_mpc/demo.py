@@ -141,7 +141,9 @@ def main(args) -> int:
           f"output {out}", flush=True)
     mpc_params = {k: v for k, v in (("time_budget_s", args.time_budget), ("max_iterations", args.max_iterations),
                                     ("max_jacobians", args.max_jacobians),
-                                    ("formulation", getattr(args, "formulation", None))) if v is not None}
+                                    ("formulation", getattr(args, "formulation", None)),
+                                    ("weighting", getattr(args, "weighting", None)),
+                                    ("extra_starts", getattr(args, "extra_starts", None))) if v is not None}
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods)
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params)

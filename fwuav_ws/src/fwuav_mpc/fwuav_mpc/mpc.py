@@ -46,26 +46,41 @@ class SolverOptions:
         stacked system, the pre-#11 step: the same steps, 70 % of a solve in its SVDs);
     jacobian_starts: where the difference batches start (jacobian()): 'periods' or 'knots' (pre-#11).
 
-    max_jacobians = 2 is the default because it meets the 1 s floor of issue #11: from the paper's
-    initial state it gives 0.0338 at 3T (median 0.79 s at load 5 on 2 cores); 8 Jacobians give
-    0.0304 in 2.3 s and a fully converged solve (rtol 1e-7, 30 Jacobians) 0.0295 in 10 s.
+    norm_smoothing: mu of the step model's weights c_i = W_i / sqrt(||r_i||^2 + mu^2) (0: the pre-#11
+        floor, W_i / ||r_i||). J is a sum of norms, kinked where a knot's residual vanishes; with
+        c_i = W_i / ||r_i|| a knot driven close to zero takes over the step and the descent stalls
+        in that kink (docs/model.md §8.2);
+    extra_starts, start_spread_rad, seed: besides the warm start, ``extra_starts`` descents from the
+        warm start (or 0) plus uniform noise of +-start_spread_rad, drawn from (seed, period index);
+        the lowest J wins. J has many local minima of very different quality (docs/model.md §8.2), and
+        which one a single descent finds changes with any detail (the step count, the difference step).
+        max_iterations and max_jacobians are per descent, so a solve does at most
+        (1 + extra_starts) x max_jacobians Jacobians.
+
+    The defaults (2 Jacobians, 2 extra starts, mu = 1e-3, 'boundaries' weighting of problem.py) are the
+    cheapest setting measured that stays below the issue-#11 errors (0.023 at 3T, 0.015 at 6T from the
+    paper's initial state) under every refinement tried: 100, 200, 400 substeps per period, difference
+    steps 3e-5, 1e-4, 3e-4 rad, four seeds, both formulations (docs/model.md §8.2, README).
 
     fd_step_rad is also a smoothing scale. The lift of docs/model.md §4 jumps where U1 U3 changes sign,
     so J(z) is rugged at small scales: a 1e-5 rad forward difference sometimes straddles a jump
     (the assembled gradient was off by 2x along a random direction), 1e-7 is accurate but leads
-    the iteration into nearby kinks. Measured from the paper's initial state, 3 periods, 10 s
-    budget: weighted error at 3T of 0.030 with 1e-4, 0.09 with 1e-6 and 1e-7, 0.037 with 1e-3.
+    the iteration into nearby kinks.
     """
 
     max_iterations: int = 40
     max_jacobians: int = 2
     time_budget_s: float = 600.0
     fd_step_rad: float = 1e-4
-    rtol: float = 1e-4
+    rtol: float = 1e-6
     refresh_below: float = 0.02
     damping0: float = 1e-4
     step_method: str = "cholesky"
     jacobian_starts: str = "periods"
+    norm_smoothing: float = 1e-3
+    extra_starts: int = 2
+    start_spread_rad: float = 3e-3
+    seed: int = 0
 
     def __post_init__(self) -> None:
         if self.step_method not in ("cholesky", "bvls"):
@@ -80,12 +95,20 @@ class SolverOptions:
             raise ParameterError(f"time_budget_s: must be > 0 s, got {self.time_budget_s}")
         if not (0 < self.fd_step_rad < 1e-2):
             raise ParameterError(f"fd_step_rad: must be in (0, 0.01) rad, got {self.fd_step_rad}")
+        if not (0.0 <= self.norm_smoothing < 1.0):
+            raise ParameterError(f"norm_smoothing: must be in [0, 1), got {self.norm_smoothing}")
+        if self.extra_starts < 0:
+            raise ParameterError(f"extra_starts: must be >= 0, got {self.extra_starts}")
+        if not (0.0 <= self.start_spread_rad <= 0.1):
+            raise ParameterError(f"start_spread_rad: must be in [0, 0.1] rad, got {self.start_spread_rad}")
+        if self.seed < 0:
+            raise ParameterError(f"seed: must be >= 0, got {self.seed}")
 
 
 #: The solver settings before issue #11 (10 s wall-time budget, 40 iterations): ``./fwuav bench``
 #: runs them beside the defaults.
 LEGACY_OPTIONS = dict(max_iterations=40, max_jacobians=10_000, time_budget_s=10.0, step_method="bvls",
-                      jacobian_starts="knots")
+                      jacobian_starts="knots", rtol=1e-4, norm_smoothing=0.0, extra_starts=0)
 
 
 @dataclass
@@ -105,6 +128,9 @@ class SolveResult:
     jacobians: int = 0
     wall_cap_bound: bool = False
     cpu_time_s: float = 0.0  #: process CPU time of the solve, all threads (steadier than wall time under load)
+    starts: int = 1  #: descents done (SolverOptions.extra_starts + 1, less the duplicates)
+    best_start: int = 0  #: which of them gave z (0: the warm start)
+    duplicate: bool = False  #: a descent that stopped because its start was already descended from
 
 
 def jacobian(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarray, X: np.ndarray,
@@ -149,6 +175,15 @@ def jacobian(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarray,
     return Jx
 
 
+def step_weights(W_i: np.ndarray, norms: np.ndarray, mu: float) -> np.ndarray:
+    """The weights c_i of the reweighted Gauss-Newton model (module docstring), (N_p,): the smoothed
+    norm's W_i / sqrt(||r_i||^2 + mu^2) (docs/model.md §8.2); mu = 0: W_i / ||r_i|| with the pre-#11
+    floor 1e-9 + 1e-6 max ||r||."""
+    if mu > 0:
+        return W_i / np.sqrt(norms ** 2 + mu ** 2)
+    return W_i / np.maximum(norms, 1e-9 + 1e-6 * norms.max())
+
+
 def broyden(A: np.ndarray, dz: np.ndarray, dX: np.ndarray) -> np.ndarray:
     """Broyden's rank-one update of the knot-state Jacobian A (N_p, 18, n_z) so that A dz = dX."""
     shape = A.shape
@@ -184,8 +219,44 @@ class MpcSolver:
         return cost(self.problem, X), X
 
     def solve(self, state0: BodyState, t0_s: float, z_init: np.ndarray | None = None) -> SolveResult:
-        pb, opt = self.problem, self.options
+        """The best of 1 + ``extra_starts`` descents (``start_points``) by J; their work is summed."""
         t_start, cpu_start = time.perf_counter(), time.process_time()
+        tried: set[bytes] = set()
+        runs = []
+        for k, z_start in enumerate(self.start_points(t0_s, z_init)):
+            r = self._descend(state0, t0_s, z_start, t_start, tried)
+            runs.append((k, r))
+            if r.wall_cap_bound or not np.isfinite(r.cost):
+                break  # the cap binds for the whole solve; a diverging Delta = 0 prediction for every start
+        k_best, best = min(((k, r) for k, r in runs if not r.duplicate), key=lambda kr: kr[1].cost)
+        n = sum(not r.duplicate for _, r in runs)
+        message = best.message + (f"; best of {n} starts (start {k_best})" if len(runs) > 1 else "")
+        return SolveResult(best.z, best.cost, best.cost_at_zero, sum(r.iterations for _, r in runs), best.success,
+                           message, time.perf_counter() - t_start, best.history, sum(r.rollouts for _, r in runs),
+                           sum(r.jacobians for _, r in runs), any(r.wall_cap_bound for _, r in runs),
+                           time.process_time() - cpu_start, starts=n, best_start=k_best)
+
+    def start_points(self, t0_s: float, z_init: np.ndarray | None) -> list[np.ndarray | None]:
+        """z_init (the warm start; None: zero), then ``extra_starts`` points base + U(-s, s)^n_z, s =
+        ``start_spread_rad``, base = z_init or 0, clipped to the box. The random stream derives from
+        (seed, period index) only, so a solve is a pure function of its inputs. With max_iterations = 0
+        (no optimization) only z_init."""
+        pb, opt = self.problem, self.options
+        if opt.max_iterations == 0:
+            return [z_init]
+        period = int(round(t0_s / pb.T_s))
+        rng = np.random.default_rng(np.random.SeedSequence([opt.seed, max(period, 0)]))
+        base = np.zeros(pb.n_z) if z_init is None else np.asarray(z_init, dtype=float)
+        extra = [np.clip(base + rng.uniform(-1.0, 1.0, pb.n_z) * opt.start_spread_rad,
+                         -pb.delta_bound_rad, pb.delta_bound_rad) for _ in range(opt.extra_starts)]
+        return [z_init] + extra
+
+    def _descend(self, state0: BodyState, t0_s: float, z_init, t_start: float, tried: set[bytes]) -> SolveResult:
+        """One damped Gauss-Newton descent from z_init (from 0 if z_init is infeasible or costs more than
+        Delta = 0). A start that turns out to be one already descended from (``tried``) stops at once,
+        marked ``duplicate``: the descent is deterministic, so it would end where that one ended."""
+        pb, opt = self.problem, self.options
+        cpu_start = time.process_time()
         bound = pb.delta_bound_rad
         z0 = np.zeros(pb.n_z)
         z = z0 if z_init is None else np.clip(np.asarray(z_init, dtype=float), -bound, bound)
@@ -200,14 +271,19 @@ class MpcSolver:
             J_cur, X = J[1], X[1]
         history = [float(J_cur)]
 
-        def result(message, success, capped=False):
+        def result(message, success, capped=False, duplicate=False):
             return SolveResult(z, float(J_cur), J_zero, it, success, message, time.perf_counter() - t_start,
-                               history, rollouts, jacobians, capped, time.process_time() - cpu_start)
+                               history, rollouts, jacobians, capped, time.process_time() - cpu_start,
+                               duplicate=duplicate)
 
         it = 0
         if not np.isfinite(J_cur):
             z = z0
             return result("prediction diverges with Delta = 0: sending Delta = 0", False)
+        key = z.tobytes()
+        if key in tried:
+            return result("start already descended from", True, duplicate=True)
+        tried.add(key)
         lam = opt.damping0
         A, fresh = None, False
         while True:
@@ -252,8 +328,7 @@ class MpcSolver:
         pb = self.problem
         r = residuals(pb, X)  # (Np, 18)
         Aw = pb.W_x[None, :, None] * A
-        norms = np.linalg.norm(r, axis=1)
-        c = pb.W_i / np.maximum(norms, 1e-9 + 1e-6 * norms.max())
+        c = step_weights(pb.W_i, np.linalg.norm(r, axis=1), self.options.norm_smoothing)
         sc = np.sqrt(c)[:, None]
         M = (sc[:, :, None] * Aw).reshape(-1, pb.n_z)
         b = -(sc * r).reshape(-1)

@@ -36,13 +36,18 @@ PARAMS = [
     Param("formulation", "paper", "MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: "
           "sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node "
           "sixth_control:=psi_m); docs/model.md §8"),
+    Param("weighting", "boundaries", "knot weights W_i of the cost: boundaries (1 at the period boundaries, 3e-4 "
+          "inside; meets the issue-#11 errors) | paper (10^linspace(-0.5, 1, N_p)); docs/model.md §8.2"),
     Param("delta_bound_rad", 0.0, "box bound on every Delta value [rad]; 0: the formulation's (0.2 paper, 0.25 authors)",
           (0.0, 1.5)),
     Param("time_budget_s", 600.0, "wall-clock safety cap of one solve [s]; flagged in the status when it binds",
           (0.01, 3600.0)),
-    Param("max_iterations", 40, "work budget: Gauss-Newton iterations per solve", (0, 10_000)),
-    Param("max_jacobians", 2, "work budget: difference Jacobians per solve", (1, 1000)),
+    Param("max_iterations", 40, "work budget: Gauss-Newton iterations per descent (a solve is 1 + extra_starts descents)", (0, 10_000)),
+    Param("max_jacobians", 2, "work budget: difference Jacobians per descent", (1, 1000)),
     Param("fd_step_rad", 1e-4, "forward-difference step of the Jacobian [rad]", (1e-9, 1e-2)),
+    Param("extra_starts", 2, "work budget: descents besides the warm start (perturbed starts; the lowest J wins)",
+          (0, 100)),
+    Param("seed", 0, "seed of the perturbed starts (with the period index)", (0, 2**31 - 1)),
     Param("periods", 0, "answer periods 0 .. periods-1 only; 0 = every period", (0, 10_000_000)),
 ]
 
@@ -56,11 +61,12 @@ class MpcNode(Node):
             orbit = with_variant(orbit, v["variant"])
         self.problem = problem_from(orbit, n_s=v["n_s"], horizon_periods=v["horizon_periods"],
                                     substeps_per_period=v["substeps_per_period"], formulation=v["formulation"],
-                                    delta_bound_rad=v["delta_bound_rad"] or None)
+                                    weighting=v["weighting"], delta_bound_rad=v["delta_bound_rad"] or None)
         self.solver = MpcSolver(self.problem, SolverOptions(max_iterations=v["max_iterations"],
                                                             max_jacobians=v["max_jacobians"],
                                                             time_budget_s=v["time_budget_s"],
-                                                            fd_step_rad=v["fd_step_rad"]))
+                                                            fd_step_rad=v["fd_step_rad"],
+                                                            extra_starts=v["extra_starts"], seed=v["seed"]))
         self.periods = v["periods"]
         self.pending: list[tuple[int, float, BodyState]] = []
         self.answered: set[int] = set()

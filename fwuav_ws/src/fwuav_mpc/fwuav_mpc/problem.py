@@ -5,6 +5,12 @@ Decision variables z: Delta at the interior knots of each period of the horizon,
 Cost: J = sum_{i=1}^{N_p} W_i || W_x o (X(t_i) - X_d(t_i)) ||_2 over the 18-vector state at the
 knots t_i = t0 + i T / N_s, with X_d the hover orbit repeated every period.
 
+Two knot weightings W_i (``MpcProblem.weighting``, docs/model.md §8.2):
+- "boundaries" (default): weight 1 on the knots at the period boundaries (t_10, t_20) and
+  INTERIOR_WEIGHT = 3e-4 on the others, normalized to sum 1: the controller of the Poincare map of the
+  periodic orbit, which the published boundary error measures;
+- "paper": W_i = 10^linspace(-0.5, 1, N_p), normalized to sum 1 (the paper's).
+
 Two formulations (``MpcProblem.formulation``, docs/model.md §8):
 - "paper" (default): the sixth control on psi_0 (psi_0,R/L += +-Delta_6) as the paper states, box
   |Delta| <= 0.2 rad;
@@ -37,9 +43,21 @@ FORMULATIONS = {"paper": ("psi_0", 0.2, None), "authors": ("psi_m", 0.25, 0.05)}
 REFERENCE = {"paper": "hover_abdomen", "consistent": "orbit_consistent_varying"}
 
 
-def knot_weights(n_knots: int) -> np.ndarray:
-    """W_i = 10^linspace(-0.5, 1, N_p), normalized to sum 1 (docs/model.md §8)."""
-    w = 10.0 ** np.linspace(-0.5, 1.0, n_knots)
+#: Knot weightings (docs/model.md §8.2): the first is the default.
+WEIGHTINGS = ("boundaries", "paper")
+#: "boundaries": the weight of a knot inside a period relative to a boundary knot (docs/model.md §8.2).
+INTERIOR_WEIGHT = 3e-4
+
+
+def knot_weights(n_knots: int, n_s: int = 10, weighting: str = "paper") -> np.ndarray:
+    """W_i, i = 1..N_p, normalized to sum 1 (docs/model.md §8, §8.2): 'paper' 10^linspace(-0.5, 1, N_p);
+    'boundaries' 1 at the period boundaries (i a multiple of n_s), INTERIOR_WEIGHT elsewhere."""
+    if weighting == "paper":
+        w = 10.0 ** np.linspace(-0.5, 1.0, n_knots)
+    elif weighting == "boundaries":
+        w = np.where(np.arange(1, n_knots + 1) % n_s == 0, 1.0, INTERIOR_WEIGHT)
+    else:
+        raise ParameterError(f"weighting: must be one of {', '.join(WEIGHTINGS)}, got {weighting!r}")
     return w / w.sum()
 
 
@@ -55,6 +73,7 @@ class MpcProblem:
     delta_step_rad: largest change of Delta over one interval, |Delta_k - Delta_(k-1)| (boundaries
         included, where Delta = 0); None: no such limit (the formulation's when not given: 'authors'
         0.05 rad; 'paper' none; 0 or less: none).
+    weighting: the knot weights W_i, 'boundaries' (default) or 'paper' (module docstring, WEIGHTINGS).
     """
 
     model: FlightModel
@@ -68,8 +87,11 @@ class MpcProblem:
     envelope: Envelope = field(default_factory=Envelope)
     formulation: str = "paper"
     delta_step_rad: float | None = None
+    weighting: str = WEIGHTINGS[0]
 
     def __post_init__(self) -> None:
+        if self.weighting not in WEIGHTINGS:
+            raise ParameterError(f"weighting: must be one of {', '.join(WEIGHTINGS)}, got {self.weighting!r}")
         if self.formulation not in FORMULATIONS:
             raise ParameterError(f"formulation: must be one of {', '.join(FORMULATIONS)}, got {self.formulation!r}")
         _, bound, step = FORMULATIONS[self.formulation]
@@ -133,7 +155,7 @@ class MpcProblem:
 
     @property
     def W_i(self) -> np.ndarray:
-        return knot_weights(self.n_knots)
+        return knot_weights(self.n_knots, self.n_s, self.weighting)
 
     def X_d(self) -> np.ndarray:
         """(N_p, 18) the reference at t_1 .. t_{N_p}: the orbit repeated every period."""

@@ -23,7 +23,8 @@ def fly(problem, periods=2):
     deltas, errors, z = [], [weighted_error(problem, session.state, 0.0)[0]], None
     for _ in range(periods):
         r = solver.solve(session.state, session.period_start_s, None if z is None else shifted(problem, z))
-        assert not r.wall_cap_bound and r.iterations <= OPTIONS.max_iterations and r.jacobians <= 1
+        n = OPTIONS.extra_starts + 1  # the budget is per descent (SolverOptions)
+        assert not r.wall_cap_bound and r.iterations <= n * OPTIONS.max_iterations and r.jacobians <= n
         z = r.z
         deltas.append(first_period_knots(problem, z))
         session.fly_period(deltas[-1])

@@ -95,7 +95,7 @@ def test_steps_keep_the_per_interval_limit(authors, rng):
 
 def test_authors_closed_loop_lowers_the_error_and_is_deterministic(authors):
     """Two periods from the paper's initial state, in-process, at the default work budget (2
-    Jacobians; at 1 Jacobian and 4 iterations the error at 2T is 0.29, above the initial 0.107):
+    Jacobians per descent):
     the weighted error at 1T and 2T below the uncontrolled flight's (with the same psi_m
     kinematics) and below the initial one; Delta within the authors' limits; the same Delta twice."""
     opts = SolverOptions(max_jacobians=2)
@@ -110,19 +110,19 @@ def test_authors_closed_loop_lowers_the_error_and_is_deterministic(authors):
     assert err[1] < open_loop[0] and err[2] < open_loop[1]
     assert err[1] < err[0] and err[2] < err[0]
     for s in a["solves"]:
-        assert authors.feasible(np.array(s["z"]), tol=1e-12) and s["jacobians"] <= 2
+        assert authors.feasible(np.array(s["z"]), tol=1e-12) and s["jacobians"] <= 2 * (1 + opts.extra_starts)
     np.testing.assert_array_equal(np.array([s["z"] for s in a["solves"]]), np.array([s["z"] for s in b["solves"]]))
     assert a["errors"] == b["errors"]
 
 
-def test_the_command_line_names_the_same_formulations():
+def test_the_command_line_names_the_same_formulations_and_weightings():
     """The verbs spell the names out (their parsers run before the workspace is built)."""
     import argparse
 
-    from fwuav_mpc.problem import FORMULATIONS
+    from fwuav_mpc.problem import FORMULATIONS, WEIGHTINGS
     from fwuav_mpc.verb import bench, demo
 
-    assert demo.FORMULATIONS == tuple(FORMULATIONS)
+    assert demo.FORMULATIONS == tuple(FORMULATIONS) and demo.WEIGHTINGS == WEIGHTINGS
     p = argparse.ArgumentParser()
     bench.add_arguments(p)
     assert next(a for a in p._actions if a.dest == "formulation").choices == tuple(FORMULATIONS)

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fwuav_mpc.mpc import MpcSolver, SolverOptions, box_qp, broyden, jacobian
-from fwuav_mpc.problem import (W_X, cost, first_period_knots, knot_states, knot_weights, knots_of, problem_from,
-                               residuals, shifted, weighted_error)
+from fwuav_mpc.mpc import MpcSolver, SolverOptions, box_qp, broyden, jacobian, step_weights
+from fwuav_mpc.problem import (INTERIOR_WEIGHT, W_X, cost, first_period_knots, knot_states, knot_weights, knots_of,
+                               problem_from, residuals, shifted, weighted_error)
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.model.simulate import simulate
@@ -32,6 +32,17 @@ def test_problem_is_the_papers(problem):
     assert w.sum() == pytest.approx(1.0) and np.all(np.diff(w) > 0)
     assert w[-1] / w[0] == pytest.approx(10 ** 1.5)
     assert list(W_X) == [15.0] * 3 + [1.5] * 9 + [5.0] * 3 + [1.0] * 3
+
+
+def test_boundaries_weighting_is_the_default(orbit, problem):
+    """docs/model.md §8.2: weight 1 at the period boundaries t_10, t_20, INTERIOR_WEIGHT inside, sum 1."""
+    w = problem.W_i
+    assert problem.weighting == "boundaries" and w.sum() == pytest.approx(1.0)
+    assert np.flatnonzero(w == w.max()).tolist() == [9, 19]
+    np.testing.assert_allclose(np.delete(w, [9, 19]), INTERIOR_WEIGHT * w.max(), rtol=1e-15)
+    np.testing.assert_array_equal(problem_from(orbit, weighting="paper").W_i, knot_weights(20))
+    w3 = problem_from(orbit, horizon_periods=3).W_i
+    assert np.flatnonzero(w3 == w3.max()).tolist() == [9, 19, 29] and w3.sum() == pytest.approx(1.0)
 
 
 def test_knots_are_zero_at_every_boundary_and_shift(problem, rng):
@@ -131,18 +142,55 @@ def test_wall_clock_cap_still_answers_and_flags_itself(problem):
     assert r.z.shape == (problem.n_z,) and np.isfinite(r.cost)
 
 
-def test_work_budget_is_kept_and_counted(problem):
-    """The budget is work: at most max_jacobians difference Jacobians (108 rollouts each) and
-    max_iterations iterations (4 damping candidates each), plus the 2 rollouts of the start."""
+@pytest.mark.parametrize("extra_starts", [0, 2])
+def test_work_budget_is_kept_and_counted(problem, extra_starts):
+    """The budget is work, per descent: at most max_jacobians difference Jacobians (108 rollouts
+    each) and max_iterations iterations (4 damping candidates each), plus the 2 rollouts of each
+    start; a start already descended from costs only those 2."""
     s0 = load_scenario("paper_initial").state0
-    r = MpcSolver(problem, SolverOptions(max_iterations=3, max_jacobians=1)).solve(s0, 0.0)
-    assert r.jacobians == 1 and 1 <= r.iterations <= 3 and not r.wall_cap_bound
-    assert r.rollouts == 2 + problem.n_z * r.jacobians + 4 * r.iterations
+    r = MpcSolver(problem, SolverOptions(max_iterations=3, max_jacobians=1, extra_starts=extra_starts)).solve(s0, 0.0)
+    assert 1 <= r.starts <= extra_starts + 1 and r.jacobians == r.starts and not r.wall_cap_bound
+    assert r.starts <= r.iterations <= 3 * r.starts
+    assert r.rollouts == 2 * (extra_starts + 1) + problem.n_z * r.jacobians + 4 * r.iterations
     assert r.cost < r.cost_at_zero
-    r0 = MpcSolver(problem, SolverOptions(max_iterations=0)).solve(s0, 0.0)
-    assert r0.iterations == 0 and np.all(r0.z == 0.0) and r0.cost == r0.cost_at_zero
+    r0 = MpcSolver(problem, SolverOptions(max_iterations=0, extra_starts=extra_starts)).solve(s0, 0.0)
+    assert r0.iterations == 0 and r0.cost <= r0.cost_at_zero
 
 
+def test_the_best_start_wins_and_a_solve_is_a_pure_function_of_its_inputs(problem):
+    """Multistart: the result is the lowest J of the single descents from the start points, which
+    derive from (seed, period index) only; another seed gives other points."""
+    s0 = load_scenario("paper_initial").state0
+    opts = SolverOptions(max_jacobians=1, max_iterations=4, extra_starts=2)
+    solver = MpcSolver(problem, opts)
+    r = solver.solve(s0, 0.0)
+    points = solver.start_points(0.0, None)
+    assert len(points) == 3 and points[0] is None
+    assert all(np.abs(p).max() <= opts.start_spread_rad for p in points[1:])
+    single = [MpcSolver(problem, SolverOptions(max_jacobians=1, max_iterations=4, extra_starts=0)).solve(s0, 0.0, p)
+              for p in points]
+    assert r.cost == min(s.cost for s in single)
+    np.testing.assert_array_equal(r.z, single[r.best_start].z)
+    again = MpcSolver(problem, opts).solve(s0, 0.0)
+    np.testing.assert_array_equal(again.z, r.z)
+    other = MpcSolver(problem, SolverOptions(max_jacobians=1, max_iterations=4, extra_starts=2, seed=1))
+    assert not np.array_equal(other.start_points(0.0, None)[1], points[1])
+    assert not np.array_equal(solver.start_points(problem.T_s, None)[1], points[1])  # another period
+
+
+@pytest.mark.parametrize("norm", [0.0, 1e-12, 1e-4, 1e-3, 0.05, 2.0])
+def test_step_weights_are_the_smoothed_norms(norm):
+    """c_i = W_i / sqrt(||r_i||^2 + mu^2): at most W_i / mu for a vanishing residual (the unsmoothed
+    weight W_i / ||r_i|| grows without bound there), and the reweighted norm's W_i / ||r_i|| far from 0."""
+    W = np.array([0.25, 0.75])
+    norms = np.array([norm, 0.1])
+    mu = SolverOptions().norm_smoothing
+    c = step_weights(W, norms, mu)
+    assert np.all(c <= W / mu) and c[0] == pytest.approx(W[0] / np.hypot(norm, mu), rel=1e-15)
+    if norm >= 30 * mu:
+        assert c[0] == pytest.approx(W[0] / norm, rel=1e-3)
+    legacy = step_weights(W, norms, 0.0)  # pre-#11: W_i / max(||r_i||, 1e-9 + 1e-6 max ||r||)
+    assert legacy[0] == pytest.approx(W[0] / max(norm, 1e-9 + 1e-6 * norms.max()), rel=1e-15)
 def test_box_qp_matches_bvls(rng):
     """The step subproblem's active-set solver against scipy's BVLS on random bounded least squares."""
     from scipy.optimize import lsq_linear

@@ -25,9 +25,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--tolerance", type=float, default=0.05,
                         help="stabilised: weighted error at the last boundary <= this (default 0.05)")
     parser.add_argument("--mpc-iterations", type=int, default=40,
-                        help="Gauss-Newton iterations per MPC solve (the controller's work budget, with its default "
-                             "limit of 2 difference Jacobians; the wall-clock cap is made huge so that it never binds "
+                        help="Gauss-Newton iterations per MPC descent (the controller's work budget, with its default "
+                             "limits of 2 difference Jacobians per descent and 2 extra starts; the wall-clock cap is made huge so that it never binds "
                              "and results do not depend on load; default 40, the controller's)")
+    parser.add_argument("--weighting", default="boundaries",
+                        help="knot weights of the MPC cost: boundaries (default) or paper (docs/model.md §8.2)")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, help="worker processes of the embedded local cluster (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT")
@@ -51,7 +53,7 @@ def main(args: argparse.Namespace) -> int:
         if args.scheduler is not None:
             check_address(args.scheduler)
         cfg = make_config(args.preset, args.scales, args.periods, args.controller, args.variant, args.seed,
-                          args.tolerance, args.mpc_iterations)
+                          args.tolerance, args.mpc_iterations, args.weighting)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         engine = Engine(workers=args.workers, scheduler=args.scheduler, connect_timeout_s=10.0)

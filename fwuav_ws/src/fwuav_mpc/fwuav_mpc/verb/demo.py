@@ -30,25 +30,35 @@ def ranged(kind: type, lo: float, hi: float, lo_open: bool = False):
     return parse
 
 
-#: problem.FORMULATIONS' names (not imported: the parser runs before the workspace is built).
+#: problem.FORMULATIONS' and problem.WEIGHTINGS' names (not imported: the parser runs before the workspace
+#: is built; a test checks they are the same).
 FORMULATIONS = ("paper", "authors")
+WEIGHTINGS = ("boundaries", "paper")
 
 
-def formulation(text: str) -> str:
-    """An argparse type for --formulation: one of FORMULATIONS."""
-    if text not in FORMULATIONS:
-        raise argparse.ArgumentTypeError(f"expected one of {', '.join(FORMULATIONS)}, got {text!r}")
-    return text
+def one_of(names: tuple[str, ...]):
+    """An argparse type: one of ``names`` ("argument --weighting: expected one of ..., got 'x'")."""
+    def parse(text: str) -> str:
+        if text not in names:
+            raise argparse.ArgumentTypeError(f"expected one of {', '.join(names)}, got {text!r}")
+        return text
+
+    parse.__name__ = "name"
+    return parse
+
+
+formulation = one_of(FORMULATIONS)
+weighting = one_of(WEIGHTINGS)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--periods", type=ranged(int, 1, 1000), default=3,
                         help="flapping periods to fly, 1..1000 (default 3)")
     parser.add_argument("--max-iterations", type=ranged(int, 0, 10_000), default=None,
-                        help="work budget: Gauss-Newton iterations per MPC solve, 0..10000 (0: no optimization, "
+                        help="work budget: Gauss-Newton iterations per MPC descent, 0..10000 (0: no optimization, "
                              "Delta = 0; default: the node's, 40)")
     parser.add_argument("--max-jacobians", type=ranged(int, 1, 1000), default=None,
-                        help="work budget: difference Jacobians per MPC solve, 1..1000 (default: the node's, 2)")
+                        help="work budget: difference Jacobians per MPC descent, 1..1000 (default: the node's, 2)")
     parser.add_argument("--time-budget", type=ranged(float, 0.0, 3600.0, lo_open=True), default=None,
                         help="wall-clock safety cap of one MPC solve in seconds, (0, 3600] (default: the node's, "
                              "600); the result depends on machine load only if it binds, which the status flags")
@@ -57,6 +67,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--formulation", type=formulation, default="paper",
                         help="MPC problem (docs/model.md §8): paper (default) or authors (their code: sixth control "
                              "on psi_m, slope-limited Delta; the simulator then flies the sixth control on psi_m)")
+    parser.add_argument("--weighting", type=weighting, default=None,
+                        help="knot weights of the MPC cost (docs/model.md §8.2): boundaries (default: the period "
+                             "boundaries, where the error is measured) or paper (10^linspace(-0.5, 1, 20))")
+    parser.add_argument("--extra-starts", type=ranged(int, 0, 100), default=None,
+                        help="work budget: MPC descents besides the warm start, 0..100 (default: the node's, 2)")
     parser.add_argument("-o", "--output", help="output directory, must not exist (default runs/<UTC timestamp>)")
 
 

@@ -12,8 +12,10 @@ HELP = "run the MPC node (answers each period boundary of the simulator)"
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--time-budget", type=float,
                         help="wall-clock safety cap of one solve [s] (default 600; flagged in the status if it binds)")
-    parser.add_argument("--max-iterations", type=int, help="work budget: Gauss-Newton iterations per solve (default 40)")
-    parser.add_argument("--max-jacobians", type=int, help="work budget: difference Jacobians per solve (default 2)")
+    parser.add_argument("--max-iterations", type=int, help="work budget: Gauss-Newton iterations per descent (default 40)")
+    parser.add_argument("--max-jacobians", type=int, help="work budget: difference Jacobians per descent (default 2)")
+    parser.add_argument("--extra-starts", type=int, help="work budget: descents besides the warm start (default 2)")
+    parser.add_argument("--weighting", help="knot weights of the cost: boundaries (default) | paper (docs/model.md §8.2)")
     parser.add_argument("--periods", type=int, help="answer only periods 0 .. N-1 (default: all)")
     add_ros_arguments(parser)
 
@@ -23,4 +25,6 @@ def main(args: argparse.Namespace) -> int:
 
     return run_node(mpc_node.main, "mpc_node", args, {"time_budget_s": args.time_budget, "periods": args.periods,
                                                          "max_iterations": args.max_iterations,
-                                                         "max_jacobians": args.max_jacobians})
+                                                         "max_jacobians": args.max_jacobians,
+                                                         "extra_starts": args.extra_starts,
+                                                         "weighting": args.weighting})
