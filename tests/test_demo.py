@@ -80,7 +80,10 @@ def test_demo_without_optimization_says_not_stabilised_and_fails(tmp_path, ros_e
                                         (["--periods", "2.5"], "--periods"),
                                         (["--max-jacobians", "0"], "--max-jacobians"),
                                         (["--max-iterations", "-1"], "--max-iterations"),
-                                        (["--formulation", "fmincon"], "--formulation")])
+                                        (["--formulation", "fmincon"], "--formulation"),
+                                        (["--weighting", "uniform"], "--weighting"),
+                                        (["--real-time-factor", "-1"], "--real-time-factor"),
+                                        (["--extra-starts", "-1"], "--extra-starts")])
 def test_bad_arguments_are_refused_before_anything_starts(tmp_path, args, flag):
     """The parser refuses (exit 2, the flag and its range named) without the environment: no
     process started, no run folder."""
@@ -136,3 +139,39 @@ def test_outcome_rules():
     assert "not reached" in outcome([{"error_controlled": 0.1}, {"error_controlled": None}], [], [Cmd(0, [1.0])],
                                     1, 0)[1][0]
     assert "simulator exited" in outcome(good, [], [Cmd(0, [0.1])], 1, 1)[1][0]
+    assert "arrived after the period began" in outcome(good, [], [Cmd(0, [0.1])], 1, 0, [0])[1][0]
+
+
+def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_time(tmp_path, ros_env):
+    """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, far more than a solve): the MPC
+    solves one period ahead from the boundary it predicts, the simulator runs free after the first
+    command, every period flies its own command (flown again offline from the recorded states), and
+    the boundary errors are those of the in-process lock-step loop."""
+    from fwuav_mpc.bench import closed_loop
+    from fwuav_mpc.mpc import SolverOptions
+    from fwuav_mpc.problem import problem_from
+    from fwuav_sim.scenario import load_scenario
+
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "0.02")
+    assert run.returncode == 0, run.stdout + run.stderr
+    summary = _strict((out / "summary.json").read_text())
+    assert summary["outcome"] == "stabilised" and summary["periods_flown_without_their_command"] == []
+    assert summary["real_time_factor"] == 0.02 and "free-running" in summary["mode"]
+    lockstep = closed_loop(problem_from(load_scenario("hover_abdomen")), SolverOptions(), 2)["errors"]
+    flown = [b["error_controlled"] for b in summary["boundaries"]]
+    np.testing.assert_allclose(flown, lockstep, rtol=0, atol=1e-9)
+    sim_log = (out / "logs" / "sim.log").read_text()
+    assert "no command at its start" not in sim_log and "refused" not in sim_log and "(0.02x real time)" in sim_log
+
+
+def test_free_running_loop_too_fast_for_the_solver_says_so(tmp_path, ros_env):
+    """--real-time-factor 5 (17 ms of wall time per period): the commands solved ahead arrive after
+    their periods began; the simulator flies those with Delta = 0 and the demo names them and fails."""
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "5")
+    assert run.returncode == 1, run.stdout + run.stderr
+    summary = _strict((out / "summary.json").read_text())
+    assert summary["outcome"] == "not stabilised" and summary["periods_flown_without_their_command"] == [1]
+    assert any("period 1: its command arrived after the period began" in r for r in summary["outcome_reasons"])
+    assert "period 1: no command at its start (free-running)" in (out / "logs" / "sim.log").read_text()

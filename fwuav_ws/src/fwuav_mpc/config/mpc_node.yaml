@@ -37,3 +37,5 @@ fwuav_mpc:
     seed: 0
     # answer periods 0 .. periods-1 only; 0 = every period (an integer in [0, 10000000])
     periods: 0
+    # solve one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
+    ahead: false

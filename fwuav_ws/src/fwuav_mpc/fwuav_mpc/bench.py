@@ -11,7 +11,8 @@ import numpy as np
 
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
-from fwuav_sim.scenario import load_scenario
+from fwuav_sim.model.state import BodyState
+from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 
 from .mpc import LEGACY_OPTIONS, MpcSolver, SolverOptions
@@ -35,11 +36,13 @@ def fly_period(session: Session, knots: np.ndarray, sixth: str = "psi_0") -> str
     return traj.status[0]
 
 
-def closed_loop(problem, options: SolverOptions, periods: int, initial: str = "paper_initial") -> dict:
-    """Fly ``periods`` periods under MPC; the error at every boundary and every solve's record.
-    The flight applies Delta as the problem's formulation does (its sixth control)."""
+def closed_loop(problem, options: SolverOptions, periods: int, initial: str | Scenario = "paper_initial") -> dict:
+    """Fly ``periods`` periods under MPC from ``initial`` (a scenario or its name); the error at every
+    boundary and every solve's record. The flight applies Delta as the problem's formulation does
+    (its sixth control), with the problem's substeps per period."""
     solver = MpcSolver(problem, options)
-    session = Session(load_scenario(initial), SimSettings(substeps_per_period=problem.substeps_per_period))
+    scenario = load_scenario(initial) if isinstance(initial, str) else initial
+    session = Session(scenario, SimSettings(substeps_per_period=problem.substeps_per_period))
     errors = [float(weighted_error(problem, session.state, 0.0)[0])]
     solves, z = [], None
     for _ in range(periods):
@@ -119,3 +122,54 @@ def mpc_section(args) -> dict:
               "realtime_factor_one_period_ahead_bound": rtf,
               "options": {n: f"weighting {pb.weighting}, {opts!r}" for n, (pb, opts) in cases.items()}}
     return result  # ./fwuav bench --json writes it
+
+
+def realtime_section(args) -> dict:
+    """The free-running closed loop over DDS (recorder, MPC ahead, simulator; demo.fly_closed_loop) at
+    each real-time factor of ``--rt-factors``: the loop holds at a factor when every period flew its
+    own command (demo.not_flown_as_commanded) and the error at the last boundary is below the
+    initial one. Solve times depend on the machine and its load, so this is a measurement."""
+    import tempfile
+
+    from . import demo
+
+    periods = int(getattr(args, "rt_periods", 6))
+    factors = sorted(float(f) for f in getattr(args, "rt_factors", (0.05, 0.1, 0.15, 0.2)))
+    print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (MPC one period "
+          f"ahead, sim_node lockstep:=false wait_first_command:=true)")
+    rows, loads = [], [_load()]
+    with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
+        for rtf in factors:
+            out = Path(tmp) / f"rtf{rtf:g}"
+            out.mkdir()
+            scenario = demo.demo_scenario(out, "paper", periods)
+            run = demo.fly_closed_loop(out, scenario, periods, "paper", {}, rtf)
+            sc = load_scenario(str(scenario))
+            from fwuav_sim.figures import load_series
+
+            ctrl = load_series(out / "bag")
+            cmds, status = demo.commands_and_status(out / "bag")
+            late = demo.not_flown_as_commanded(sc, ctrl, cmds, periods, "psi_0")
+            problem = problem_from(load_scenario("hover_abdomen"))
+            S = sc.substeps_per_period
+            rows_b = [p * S for p in range(periods + 1) if p * S < len(ctrl["t"])]
+            X = BodyState(ctrl["x"][rows_b], ctrl["R"][rows_b], ctrl["x_dot"][rows_b], ctrl["Omega"][rows_b])
+            errors = [float(e) for e in weighted_error(problem, X, 0.0)]
+            times = [s.solve_time_s for s in status]
+            held = (not late and run["sim_rc"] == 0 and len(errors) == periods + 1 and errors[-1] < errors[0]
+                    and sorted(c.period_index for c in cmds) == list(range(periods)))
+            rows.append({"real_time_factor": rtf, "held": held, "late_periods": late, "errors": errors,
+                         "solve_time_median_s": float(np.median(times)) if times else None,
+                         "solve_time_max_s": float(np.max(times)) if times else None,
+                         "period_wall_s": float(problem.T_s / rtf)})
+            loads.append(_load())
+            r = rows[-1]
+            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'}; period {r['period_wall_s']:.3f} s wall, solves median "
+                  f"{r['solve_time_median_s'] or float('nan'):.3f} s, max {r['solve_time_max_s'] or float('nan'):.3f} s; "
+                  f"late periods {late or 'none'}; error at the last boundary reached "
+                  f"{errors[-1]:.4f}", flush=True)
+    held = [r["real_time_factor"] for r in rows if r["held"]]
+    best = max(held) if held else None
+    print(f"  highest factor held: {best if best is not None else 'none'} (of {', '.join(f'{f:g}' for f in factors)}); "
+          f"load average before / after each run: {' | '.join(loads)}")
+    return {"periods": periods, "runs": rows, "highest_factor_held": best, "loadavg": loads}

@@ -20,7 +20,9 @@ import yaml
 
 from fwuav_sim.bag import decoded
 from fwuav_sim.ros.launch import NodeProcess, loopback_env
+from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.state import BodyState
 from fwuav_sim.outputs import OutputError, check_dir
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
@@ -53,21 +55,26 @@ def demo_scenario(out: Path, variant: str, periods: int) -> Path:
     return path
 
 
-def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict) -> dict:
-    """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes."""
+def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict,
+                    real_time_factor: float = 0.0) -> dict:
+    """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes.
+    real_time_factor 0: lock-step; > 0: the simulator runs free at that pace after the first period's
+    command and the MPC solves one period ahead (docs/model.md §8.3)."""
     env = loopback_env(_domain())
     logs = out / "logs"
     logs.mkdir(parents=True)
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
+    free = real_time_factor > 0
     mpc = NodeProcess("fwuav_mpc.mpc_node", {"periods": periods, "reference": REFERENCE[variant], "variant": variant,
-                                             **mpc_params}, env, logs / "mpc.log")
+                                             "ahead": free, **mpc_params}, env, logs / "mpc.log")
     procs = [rec, mpc]
     try:
         rec.wait_for("recording to")
         mpc.wait_for("mpc ready")
         budget = float(mpc_params.get("time_budget_s", 600.0))
         sim = NodeProcess("fwuav_sim.ros.sim_node", {
-            "scenario": str(scenario), "variant": variant, "periods": periods, "lockstep": True, "wait_for_subscribers": 2,
+            "scenario": str(scenario), "variant": variant, "periods": periods, "lockstep": not free,
+            "real_time_factor": real_time_factor if free else 1.0, "wait_first_command": free, "wait_for_subscribers": 2,
             "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold",
             "sixth_control": SIXTH_CONTROL[mpc_params.get("formulation", "paper")]},
             env, logs / "sim.log")
@@ -105,11 +112,35 @@ def finite(x) -> float | None:
     return float(x) if x is not None and np.isfinite(x) else None
 
 
-def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int, sim_rc: int) -> tuple[bool, list[str]]:
+def not_flown_as_commanded(sc, ctrl: dict, cmds: list, periods: int, sixth: str) -> list[int]:
+    """The periods whose recorded flight is not the flight of their command: the command came too
+    late (free-running) and the simulator flew Delta = 0. Each recorded period is flown again
+    offline from its recorded boundary state with its recorded command (docs/model.md §8.3)."""
+    S, T = sc.substeps_per_period, float(sc.kinematics.T)
+    X = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
+    by_period = {c.period_index: np.asarray(c.delta, dtype=float).reshape(6, -1) for c in cmds}
+    late = []
+    for p in range(periods):
+        if (p + 1) * S >= len(X):
+            break  # the recorded flight ended before this period did
+        if p not in by_period:
+            continue  # outcome() reports a period without a command
+        s0 = BodyState.from_vector(X[p * S])
+        knots = by_period[p]
+        delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth)
+        tr = simulate(sc.model, sc.kinematics, s0, 1, S, delta=delta, t0_s=p * T)
+        end = tr.state_at(S).to_vector()[0]
+        if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
+            late.append(p)
+    return late
+
+
+def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int, sim_rc: int,
+            late: list[int] = ()) -> tuple[bool, list[str]]:
     """Stabilised, and the reasons if not: the error at the last boundary exceeds the initial one,
-    a boundary was not reached, a period got no command or fell back to Delta = 0, or the
-    simulator failed."""
-    why = []
+    a boundary was not reached, a period got no command, flew without it (``late``) or fell back
+    to Delta = 0, or the simulator failed."""
+    why = [f"period {p}: its command arrived after the period began (flown with Delta = 0)" for p in late]
     e0, eN = boundaries[0]["error_controlled"], boundaries[-1]["error_controlled"]
     if e0 is None or eN is None:
         why.append(f"period boundary {periods} not reached" if eN is None else "no initial state")
@@ -137,7 +168,9 @@ def main(args) -> int:
         return 2
     out.mkdir(parents=True, exist_ok=True)
     variant = args.variant
-    print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, MPC in lock-step; "
+    rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
+    mode = f"simulator free-running at {rtf:g}x real time, MPC one period ahead" if rtf > 0 else "MPC in lock-step"
+    print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
           f"output {out}", flush=True)
     mpc_params = {k: v for k, v in (("time_budget_s", args.time_budget), ("max_iterations", args.max_iterations),
                                     ("max_jacobians", args.max_jacobians),
@@ -146,7 +179,7 @@ def main(args) -> int:
                                     ("extra_starts", getattr(args, "extra_starts", None))) if v is not None}
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods)
-    run = fly_closed_loop(out, scenario, periods, variant, mpc_params)
+    run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
     wall = time.perf_counter() - t0
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (README)
     if run["sim_rc"] != 0:
@@ -184,10 +217,14 @@ def main(args) -> int:
             if v[k] is None:
                 v[f"{k}_reason"] = f"not finite ({getattr(s, k)!r}): the prediction diverged or the solver failed"
         solves.append(v)
-    ok, why = outcome(boundaries, solves, cmds, periods, run["sim_rc"])
+    late = not_flown_as_commanded(sc, ctrl, cmds, periods, SIXTH_CONTROL[mpc_params.get("formulation", "paper")])
+    ok, why = outcome(boundaries, solves, cmds, periods, run["sim_rc"], late)
     times = [v["solve_time_s"] for v in solves]
     summary = {
         "periods": periods, "variant": variant, "outcome": "stabilised" if ok else "not stabilised",
+        "mode": mode,
+        "real_time_factor": rtf if rtf > 0 else None,
+        "periods_flown_without_their_command": late,
         "outcome_reasons": why, "wall_time_s": wall, "output": str(out), "flapping_period_s": T,
         "solver": mpc_params or "the node's defaults",
         "solve_time_median_s": finite(np.median(times)) if times else None,

@@ -210,6 +210,18 @@ def knot_states(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarr
     return X.reshape(B, problem.n_knots, 18)
 
 
+def predict_boundary(problem: MpcProblem, state0: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
+    """The state at t0_s + T after one period flown from ``state0`` with the command ``knots``
+    (6, N_s + 1) as the formulation applies it: where a controller that solves one period ahead
+    starts its next solve (mpc_node ``ahead``). Raises ParameterError if the flight leaves the envelope."""
+    delta = problem.delta_schedule(np.asarray(knots, dtype=float)[None], t0_s)
+    traj = simulate(problem.model, problem.kinematics, state0, 1, problem.substeps_per_period, delta=delta,
+                    t0_s=t0_s, envelope=problem.envelope)
+    if traj.status[0] is not None:
+        raise ParameterError(f"prediction of the next boundary: {traj.status[0]}")
+    return traj.state_at(problem.substeps_per_period)
+
+
 def residuals(problem: MpcProblem, X: np.ndarray) -> np.ndarray:
     """r_i = W_x o (X(t_i) - X_d(t_i)): (..., N_p, 18)."""
     return problem.W_x * (X - problem.X_d())

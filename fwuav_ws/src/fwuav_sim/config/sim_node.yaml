@@ -19,11 +19,11 @@ fwuav_sim:
     lockstep: true
     # free-running pace, flight s per wall s; 0 = as fast as possible (a number in [0, 1000])
     real_time_factor: 1.0
-    # lock-step: longest wait for a period's command [s] (a number in [0.001, 86400])
+    # lock-step (or wait_first_command): longest wait for a period's command [s] (a number in [0.001, 86400])
     command_timeout_s: 30.0
     # on a command timeout: hold (fly Delta = 0, warn) | stop (a string)
     on_timeout: hold
-    # lock-step: wait this long at start for a command publisher [s] (a number in [0, 86400])
+    # lock-step (or wait_first_command): wait this long at start for a command publisher [s] (a number in [0, 86400])
     wait_for_controller_s: 0.0
     # largest |Delta| accepted in a command [rad] (a number in [0, 1.5])
     delta_bound_rad: 0.5
@@ -31,6 +31,8 @@ fwuav_sim:
     n_s: 10
     # what a command's sixth Delta acts on: psi_0 (the paper) | psi_m (the authors' code; the MPC's formulation authors); docs/model.md §3.3 (a string)
     sixth_control: psi_0
+    # free-running: wait (up to command_timeout_s) for the first period's command, then run free (for mpc_node ahead:=true) (true or false)
+    wait_first_command: false
     # before the first period, wait for this many body-state subscribers (e.g. 1 for a recorder) (an integer in [0, 1000])
     wait_for_subscribers: 0
     # longest wait for those subscribers [s] (a number in [0, 3600])

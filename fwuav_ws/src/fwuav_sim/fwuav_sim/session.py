@@ -42,7 +42,9 @@ class SimSettings:
     period with Delta = 0 and a warning, 'stop' ends the run. delta_bound_rad: largest |Delta|
     accepted in a command. n_s: knot intervals per period of a command (docs/model.md §8).
     sixth_control: what a command's sixth Delta acts on: 'psi_0' (the paper) or 'psi_m' (the
-    authors' code, the MPC's formulation 'authors'; docs/model.md §3.3).
+    authors' code, the MPC's formulation 'authors'; docs/model.md §3.3). wait_first_command:
+    free-running, wait (up to command_timeout_s, then on_timeout) for the first period's command
+    and run free from there: the start-up of a controller that solves one period ahead.
     """
 
     substeps_per_period: int = 100
@@ -55,6 +57,7 @@ class SimSettings:
     delta_bound_rad: float = 0.5
     n_s: int = 10
     sixth_control: str = "psi_0"
+    wait_first_command: bool = False
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -66,8 +69,9 @@ class SimSettings:
                 if isinstance(value, bool) or not ok_type or not (lo <= value <= hi):
                     kind = "an integer" if integral else "a number"
                     raise ParameterError(f"{f.name}: must be {kind} in [{lo:g}, {hi:g}], got {value!r}")
-        if not isinstance(self.lockstep, bool):
-            raise ParameterError(f"lockstep: must be true or false, got {self.lockstep!r}")
+        for name in ("lockstep", "wait_first_command"):
+            if not isinstance(getattr(self, name), bool):
+                raise ParameterError(f"{name}: must be true or false, got {getattr(self, name)!r}")
         if self.on_timeout not in ON_TIMEOUT:
             raise ParameterError(f"on_timeout: must be one of {', '.join(ON_TIMEOUT)}, got {self.on_timeout!r}")
         if self.sixth_control not in SIXTH_CONTROL_TARGETS:
@@ -133,6 +137,7 @@ class LockStep:
         self.commands: dict[int, np.ndarray] = {}
         self.controller_seen = False
         self.warned_open_loop = False
+        self.decided = 0  #: periods decided so far
 
     def receive(self, period: int, knots: np.ndarray) -> None:
         """A command that passed ``check_command``."""
@@ -146,9 +151,13 @@ class LockStep:
         """A controller has spoken, is awaited by configuration, or publishes on the command topic."""
         return self.controller_seen or self.settings.wait_for_controller_s > 0 or publishers > 0
 
+    def waits(self) -> bool:
+        """This decision waits for its command: every one in lock-step, the first with wait_first_command."""
+        return self.settings.lockstep or (self.settings.wait_first_command and self.decided == 0)
+
     def must_wait(self, period: int, publishers: int) -> bool:
         """Wait up to command_timeout_s for this period's command before deciding."""
-        return self.settings.lockstep and not self.has(period) and self.controller_expected(publishers)
+        return self.waits() and not self.has(period) and self.controller_expected(publishers)
 
     def timed_out(self, why: str) -> Verdict:
         """on_timeout: 'stop' ends the run, 'hold' flies Delta = 0 with a warning."""
@@ -157,9 +166,9 @@ class LockStep:
         return Verdict(True, None, "warning", f"{why}: flying Delta = 0 (on_timeout = hold)")
 
     def startup(self, publishers: int) -> Verdict:
-        """After waiting wait_for_controller_s at start (lock-step only): go on, or time out."""
+        """After waiting wait_for_controller_s at start (lock-step or wait_first_command): go on, or time out."""
         wait = self.settings.wait_for_controller_s
-        if not (self.settings.lockstep and wait > 0) or publishers > 0:
+        if not (self.waits() and wait > 0) or publishers > 0:
             return Verdict(True)
         return self.timed_out(f"no controller publishing on {self.topic} after {wait:g} s")
 
@@ -169,8 +178,14 @@ class LockStep:
         knots = self.commands.pop(period, None)
         for old in [p for p in self.commands if p < period]:
             del self.commands[old]
-        if knots is not None or not self.settings.lockstep:
+        waited, self.decided = self.waits(), self.decided + 1
+        if knots is not None:
             return Verdict(True, knots)
+        if not waited:  # free-running: the period starts now, with or without its command
+            if self.controller_seen:
+                return Verdict(True, None, "warning", f"period {period}: no command at its start (free-running): "
+                                                      "flying Delta = 0")
+            return Verdict(True)
         if self.controller_expected(publishers):
             return self.timed_out(f"period {period}: no command within {self.settings.command_timeout_s:g} s")
         if not self.warned_open_loop:

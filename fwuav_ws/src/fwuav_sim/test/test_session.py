@@ -144,6 +144,29 @@ def test_open_loop_is_announced_once():
     assert second == (True, None, None, "")
 
 
+@pytest.mark.parametrize("on_timeout, go, level", [("hold", True, "warning"), ("stop", False, "error")])
+def test_free_running_with_wait_first_command_waits_for_the_first_period_only(on_timeout, go, level):
+    """wait_first_command: the first decision waits (and times out as in lock-step), the next ones
+    do not; a missing command in free-running is flown as Delta = 0 with a warning once a
+    controller has spoken."""
+    ls = _lockstep(lockstep=False, wait_first_command=True, on_timeout=on_timeout)
+    assert ls.must_wait(0, publishers=1) and not ls.must_wait(0, publishers=0)
+    first = ls.decide(0, publishers=1)
+    assert (first.go, first.knots, first.level) == (go, None, level)
+    assert not ls.must_wait(1, publishers=1)  # from here on it runs free
+    ls.receive(2, KNOTS + 0.2)
+    late = ls.decide(1, publishers=1)
+    assert late.go and late.knots is None and late.level == "warning" and "period 1: no command at its start" in late.message
+    on_time = ls.decide(2, publishers=1)
+    assert on_time.go and on_time.level is None and np.array_equal(on_time.knots, KNOTS + 0.2)
+
+
+def test_free_running_without_a_controller_stays_silent():
+    ls = _lockstep(lockstep=False)
+    assert not ls.must_wait(0, publishers=0)
+    assert ls.decide(0, publishers=0) == (True, None, None, "") == ls.decide(1, publishers=0)
+
+
 @pytest.mark.parametrize("lockstep, wait_s, publishers, on_timeout, go", [
     (True, 0.0, 0, "stop", True),    # no start-up wait configured
     (True, 1.0, 1, "stop", True),    # the controller appeared

@@ -11,7 +11,7 @@ from fwuav_sim.verb import count
 
 NAME = "bench"
 HELP = "benchmark the flight model, the simulator node + recorder and the MPC"
-SECTIONS = ("model", "node", "mpc")
+SECTIONS = ("model", "node", "mpc", "realtime")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -28,6 +28,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="MPC problem of the mpc section (docs/model.md §8): paper (sixth control on psi_0, "
                              "|Delta| <= 0.2) or authors (their code: sixth control on psi_m, Delta changing <= "
                              "0.05 rad per interval); the closed loop flies Delta as the formulation defines it")
+    parser.add_argument("--rt-factors", type=float, nargs="+", default=(0.05, 0.1, 0.15, 0.2), metavar="R",
+                        help="realtime section: real-time factors of the free-running closed loop over DDS "
+                             "(default 0.05 0.1 0.15 0.2)")
+    parser.add_argument("--rt-periods", type=count(1), default=6, help="realtime section: periods per run (default 6)")
     parser.add_argument("--memory-periods", type=count(0), default=1000,
                         help="periods of messages for the recorder-memory run (0: skip)")
     parser.add_argument("--json", metavar="FILE",
@@ -39,11 +43,11 @@ def main(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
-    from fwuav_mpc.bench import mpc_section
+    from fwuav_mpc.bench import mpc_section, realtime_section
     from fwuav_sim.benchmark import model_section
     from fwuav_sim.ros.bench_node import node_section
 
-    sections = {"model": model_section, "node": node_section, "mpc": mpc_section}
+    sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section}
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}
     if args.json:

@@ -72,6 +72,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "boundaries, where the error is measured) or paper (10^linspace(-0.5, 1, 20))")
     parser.add_argument("--extra-starts", type=ranged(int, 0, 100), default=None,
                         help="work budget: MPC descents besides the warm start, 0..100 (default: the node's, 2)")
+    parser.add_argument("--real-time-factor", type=ranged(float, 0.0, 10.0), default=0.0,
+                        help="0 (default): lock-step; R in (0, 10]: the simulator runs free at R x real time after the "
+                             "first period's command and the MPC solves one period ahead (docs/model.md §8.3); the "
+                             "summary names every period whose command came too late")
     parser.add_argument("-o", "--output", help="output directory, must not exist (default runs/<UTC timestamp>)")
 
 

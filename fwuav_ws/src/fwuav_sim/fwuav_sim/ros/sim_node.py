@@ -32,14 +32,16 @@ PARAMS = [
     Param("lockstep", True, "wait at each period boundary for that period's command"),
     Param("real_time_factor", 1.0, "free-running pace, flight s per wall s; 0 = as fast as possible",
           RANGES["real_time_factor"]),
-    Param("command_timeout_s", 30.0, "lock-step: longest wait for a period's command [s]", RANGES["command_timeout_s"]),
+    Param("command_timeout_s", 30.0, "lock-step (or wait_first_command): longest wait for a period's command [s]", RANGES["command_timeout_s"]),
     Param("on_timeout", "hold", "on a command timeout: hold (fly Delta = 0, warn) | stop"),
-    Param("wait_for_controller_s", 0.0, "lock-step: wait this long at start for a command publisher [s]",
+    Param("wait_for_controller_s", 0.0, "lock-step (or wait_first_command): wait this long at start for a command publisher [s]",
           RANGES["wait_for_controller_s"]),
     Param("delta_bound_rad", 0.5, "largest |Delta| accepted in a command [rad]", RANGES["delta_bound_rad"]),
     Param("n_s", 10, "knot intervals per period in a command (docs/model.md §8)", RANGES["n_s"]),
     Param("sixth_control", "psi_0", "what a command's sixth Delta acts on: psi_0 (the paper) | psi_m (the authors' "
           "code; the MPC's formulation authors); docs/model.md §3.3"),
+    Param("wait_first_command", False, "free-running: wait (up to command_timeout_s) for the first period's "
+          "command, then run free (for mpc_node ahead:=true)"),
     Param("wait_for_subscribers", 0, "before the first period, wait for this many body-state subscribers "
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
@@ -108,7 +110,7 @@ class SimNode(Node):
 
     def wait_for_controller(self, stop) -> bool:
         """Lock-step start-up: wait for a command publisher; False if the run must stop."""
-        if self.settings.lockstep and self.settings.wait_for_controller_s > 0:
+        if self.lockstep.waits() and self.settings.wait_for_controller_s > 0:
             self._spin_for(self.settings.wait_for_controller_s, lambda: self._command_publishers() > 0, stop)
         return stop.requested or self._log(self.lockstep.startup(self._command_publishers()))
 
@@ -150,11 +152,15 @@ class SimNode(Node):
         last = None
         while not stop.requested and (periods == 0 or self.session.period_index < periods):
             p = self.session.period_index
+            if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
+                self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
             self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
             if not go:
                 return 3
+            if p == p_start:
+                wall0 = time.monotonic()  # pace from the first period's start (after any wait for its command)
             if stop.requested:
                 break
             samples = self.session.fly_period(knots)
