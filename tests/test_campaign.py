@@ -279,3 +279,21 @@ def exact(row: dict) -> dict:
     from fwuav_mpc.campaign import WALL_COLUMNS
 
     return {k: repr(v) for k, v in row.items() if k not in WALL_COLUMNS}
+
+
+def test_a_campaign_written_before_the_weighting_setting_keeps_the_papers_weights(tmp_path):
+    """campaign.json without 'weighting' was computed with the paper's knot weights: it reads as such,
+    so resuming it with today's default (boundaries) is refused, naming the setting."""
+    from fwuav_mpc.campaign import CONFIG, CampaignConfig, CampaignError, check_dir, make_config
+
+    cfg = make_config("small", periods=3)
+    assert cfg.weighting == "boundaries"
+    old = cfg.to_json()
+    del old["weighting"]
+    assert CampaignConfig.from_json(old).weighting == "paper"
+    (tmp_path / CONFIG).write_text(json.dumps({"config": old}))
+    with pytest.raises(CampaignError, match="weighting = 'paper', not 'boundaries'"):
+        check_dir(tmp_path, cfg)
+    check_dir(tmp_path, make_config("small", periods=3, weighting="paper"))  # the same settings: resumable
+    with pytest.raises(CampaignError, match="--weighting 'uniform'"):
+        make_config("small", weighting="uniform")

@@ -109,16 +109,13 @@ def mpc_section(args) -> dict:
         print(f"  {n}: solve time median {r['solve_time_median_s']:.3f} s ({r['solve_time_median_s'] / T:.1f} T), "
               f"max {r['solve_time_max_s']:.3f} s, CPU median {r['cpu_time_median_s']:.3f} s")
     print(f"  this solver vs pre-#11: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster (floor: median <= 1 s)")
-    print(f"  free-running real time: this controller solves from the measured boundary state, so against a "
-          f"free-running simulator (which does not wait) every command arrives after its period began, at any "
-          f"real-time factor (lock-step is required). Solving one period ahead would need period 0 solved before "
-          f"the simulator starts and could then hold up to T / max solve = {rtf:.3f}x")
+    print(f"  free-running real time: solving one period ahead (mpc_node ahead:=true), this solver keeps up with a "
+          f"simulator at up to about T / max solve = {rtf:.3f}x real time; ./fwuav bench --only realtime measures it "
+          f"over DDS")
     print(f"  load average before / after each run: {' | '.join(loads)}")
     result = {"periods": periods, "formulation": formulation, "T_s": T, "loadavg": loads,
               "this_solver": new, "paper_weights": runs["paper weights"], "pre_11_settings": old,
-              "speedup_median": speedup_med, "speedup_max": speedup_max, "realtime_factor_held": None,
-              "realtime_factor_held_reason": "solves from the measured boundary state: late against a free-running "
-                                             "simulator at any factor",
+              "speedup_median": speedup_med, "speedup_max": speedup_max,
               "realtime_factor_one_period_ahead_bound": rtf,
               "options": {n: f"weighting {pb.weighting}, {opts!r}" for n, (pb, opts) in cases.items()}}
     return result  # ./fwuav bench --json writes it
