@@ -128,6 +128,8 @@ def realtime_section(args) -> dict:
     initial one. Solve times depend on the machine and its load, so this is a measurement."""
     import tempfile
 
+    from fwuav_sim.figures import load_series
+
     from . import demo
 
     periods = int(getattr(args, "rt_periods", 6))
@@ -135,6 +137,7 @@ def realtime_section(args) -> dict:
     print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (MPC one period "
           f"ahead, sim_node lockstep:=false wait_first_command:=true)")
     rows, loads = [], [_load()]
+    problem = problem_from(load_scenario("hover_abdomen"))
     with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
         for rtf in factors:
             out = Path(tmp) / f"rtf{rtf:g}"
@@ -142,12 +145,9 @@ def realtime_section(args) -> dict:
             scenario = demo.demo_scenario(out, "paper", periods)
             run = demo.fly_closed_loop(out, scenario, periods, "paper", {}, rtf)
             sc = load_scenario(str(scenario))
-            from fwuav_sim.figures import load_series
-
             ctrl = load_series(out / "bag")
             cmds, status = demo.commands_and_status(out / "bag")
             late = demo.not_flown_as_commanded(sc, ctrl, cmds, periods, "psi_0")
-            problem = problem_from(load_scenario("hover_abdomen"))
             S = sc.substeps_per_period
             rows_b = [p * S for p in range(periods + 1) if p * S < len(ctrl["t"])]
             X = BodyState(ctrl["x"][rows_b], ctrl["R"][rows_b], ctrl["x_dot"][rows_b], ctrl["Omega"][rows_b])

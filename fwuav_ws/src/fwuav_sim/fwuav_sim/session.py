@@ -87,8 +87,9 @@ def check_command(period_index: int, start_time_s: float, knot_times_s, delta, e
                   period_start_s: float, T_s: float, settings: SimSettings) -> np.ndarray:
     """The knots (6, n_s+1) [rad] of a valid command for ``expected_period``, else CommandError.
 
-    A command must name the period about to be flown, start at its boundary, carry n_s + 1 knot
-    times T/n_s apart and 6 x (n_s + 1) finite values within the bound, zero at both ends (§8).
+    A command must name ``expected_period`` (command_slot: the period about to be flown or the next),
+    start at its boundary, carry n_s + 1 knot times T/n_s apart and 6 x (n_s + 1) finite values
+    within the bound, zero at both ends (§8).
     """
     n_s = settings.n_s
     if period_index != expected_period:
@@ -113,6 +114,15 @@ def check_command(period_index: int, start_time_s: float, knot_times_s, delta, e
     knots = knots.copy()
     knots[:, [0, -1]] = 0.0
     return knots
+
+
+def command_slot(period_index: int, current_period: int, period_start_s: float, T_s: float) -> tuple[int, float]:
+    """(period, start time [s]) a command naming ``period_index`` is checked against: the period about
+    to be flown, or the one after it, for a controller that solves one period ahead (docs/model.md
+    §8.3); a command for any other period is checked against the current one and refused."""
+    if period_index == current_period + 1:
+        return current_period + 1, period_start_s + T_s
+    return current_period, period_start_s
 
 
 class Verdict(NamedTuple):

@@ -7,7 +7,8 @@ import pytest
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
-from fwuav_sim.session import CommandError, LockStep, Session, SimSettings, check_command, settings_from
+from fwuav_sim.session import (CommandError, LockStep, Session, SimSettings, check_command, command_slot,
+                               settings_from)
 
 N_S = 10
 
@@ -201,3 +202,11 @@ def test_the_sixth_control_acts_where_the_settings_say(hover_abdomen, sixth):
 def test_an_unknown_sixth_control_target_is_refused():
     with pytest.raises(ParameterError, match=r"sixth_control: must be one of psi_0, psi_m, got 'psi_x'"):
         SimSettings(sixth_control="psi_x")
+
+
+@pytest.mark.parametrize("named, slot", [(4, (4, 0.4)), (5, (5, 0.5)), (6, (4, 0.4)), (3, (4, 0.4))])
+def test_a_command_is_checked_against_this_period_or_the_next(named, slot):
+    """A controller one period ahead may send the next period's command (docs/model.md §8.3); any
+    other period is checked against the current one, so check_command refuses it."""
+    period, start = command_slot(named, 4, 0.4, 0.1)
+    assert period == slot[0] and start == pytest.approx(slot[1], abs=1e-15)

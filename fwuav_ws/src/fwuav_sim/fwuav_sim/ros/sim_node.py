@@ -22,7 +22,7 @@ from fwuav_sim.model.kinematics import joint_motion
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
-                               settings_from)
+                               command_slot, settings_from)
 
 PARAMS = [
     Param("scenario", "hover_abdomen", "scenario YAML file or shipped name: initial state, hover kinematics, model"),
@@ -77,9 +77,10 @@ class SimNode(Node):
     # -- commands (the decisions are session.LockStep's) --------------------------------------
     def _on_command(self, msg) -> None:
         s = self.session
+        period, start_s = command_slot(msg.period_index, s.period_index, s.period_start_s, s.T_s)
         try:
             knots = check_command(msg.period_index, msg.start_time_s, msg.knot_times_s, msg.delta,
-                                  s.period_index, s.period_start_s, s.T_s, self.settings)
+                                  period, start_s, s.T_s, self.settings)
         except CommandError as exc:
             self.lockstep.controller_seen = True
             self.get_logger().error(f"command refused: {exc}")
