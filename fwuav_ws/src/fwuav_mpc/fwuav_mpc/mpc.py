@@ -3,14 +3,16 @@ reweighted norms, box bounds, Levenberg-Marquardt damping and a batched line sea
 
 The cost J = sum_i W_i ||r_i(z)|| is a sum of norms. At an iterate z with residuals r_i and
 Jacobians A_i = dr_i/dz, the step d minimizes the reweighted Gauss-Newton model
-    sum_i c_i ||r_i + A_i d||^2 + lambda ||d||^2,   c_i = W_i / ||r_i||,
-subject to the bounds, whose gradient at d = 0 is twice the gradient of J, so a decrease of the
-model is a descent direction of J. The box-constrained step is found by an active-set method on
+    sum_i c_i ||r_i + A_i d||^2 + lambda ||d||^2,   c_i = W_i / sqrt(||r_i||^2 + mu^2),
+subject to the bounds; with mu = 0 its gradient at d = 0 is twice the gradient of J, and mu (1e-3,
+below the residuals reached) only bounds the pull of a knot whose residual vanishes (step_weights,
+docs/model.md §8.2). The box-constrained step is found by an active-set method on
 the 108 x 108 normal equations (box_qp), or, with the per-interval Delta limit of the 'authors'
 formulation (problem.py), by a primal active-set method on general inequalities (ineq_qp). The
 Jacobian comes from forward differences, batched: the perturbation of the knot g only acts from
 knot g - 1 on, so its trajectory starts there from the nominal state (causality), which saves
-almost half of the work of a full-horizon difference.
+almost half of the work of a full-horizon difference. A solve is the best of several such descents
+(MpcSolver.solve, start_points): J has many local minima of very different quality.
 """
 from __future__ import annotations
 
