@@ -281,19 +281,31 @@ def exact(row: dict) -> dict:
     return {k: repr(v) for k, v in row.items() if k not in WALL_COLUMNS}
 
 
-def test_a_campaign_written_before_the_weighting_setting_keeps_the_papers_weights(tmp_path):
-    """campaign.json without 'weighting' was computed with the paper's knot weights: it reads as such,
-    so resuming it with today's default (boundaries) is refused, naming the setting."""
-    from fwuav_mpc.campaign import CONFIG, CampaignConfig, CampaignError, check_dir, make_config
+def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tmp_path):
+    """campaign.json without 'weighting' and 'mpc_solver' was flown with the paper's knot weights and
+    an older solver: it reads as such, and resuming it is refused, naming the setting, whatever
+    --weighting says (a table must not mix two controllers). The recorded solver is what is flown."""
+    import dataclasses
+
+    from fwuav_mpc.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _reference, check_dir, make_config
+    from fwuav_mpc.mpc import SolverOptions
 
     cfg = make_config("small", periods=3)
     assert cfg.weighting == "boundaries"
+    recorded = json.loads(cfg.mpc_solver)
+    assert recorded["max_iterations"] == cfg.mpc_iterations and recorded["time_budget_s"] >= 1e9
+    assert dataclasses.asdict(_reference(cfg.variant, cfg.weighting, cfg.mpc_solver)[2].options) == recorded
+    assert SolverOptions(**recorded) == dataclasses.replace(SolverOptions(), time_budget_s=recorded["time_budget_s"])
     old = cfg.to_json()
-    del old["weighting"]
-    assert CampaignConfig.from_json(old).weighting == "paper"
+    del old["weighting"], old["mpc_solver"]
+    back = CampaignConfig.from_json(old)
+    assert (back.weighting, back.mpc_solver) == ("paper", NOT_RECORDED)
     (tmp_path / CONFIG).write_text(json.dumps({"config": old}))
-    with pytest.raises(CampaignError, match="weighting = 'paper', not 'boundaries'"):
-        check_dir(tmp_path, cfg)
-    check_dir(tmp_path, make_config("small", periods=3, weighting="paper"))  # the same settings: resumable
+    for weighting in ("boundaries", "paper"):
+        with pytest.raises(CampaignError, match="weighting = 'paper'" if weighting == "boundaries" else "mpc_solver"):
+            check_dir(tmp_path, make_config("small", periods=3, weighting=weighting))
+    open_loop = make_config("small", periods=3, controller="open-loop").to_json()
+    del open_loop["weighting"], open_loop["mpc_solver"]
+    assert CampaignConfig.from_json(open_loop).mpc_solver == ""  # an open-loop campaign has no solver
     with pytest.raises(CampaignError, match="--weighting 'uniform'"):
         make_config("small", weighting="uniform")

@@ -83,7 +83,8 @@ def test_demo_without_optimization_says_not_stabilised_and_fails(tmp_path, ros_e
                                         (["--formulation", "fmincon"], "--formulation"),
                                         (["--weighting", "uniform"], "--weighting"),
                                         (["--real-time-factor", "-1"], "--real-time-factor"),
-                                        (["--extra-starts", "-1"], "--extra-starts")])
+                                        (["--extra-starts", "-1"], "--extra-starts"),
+                                        (["--seed", "-1"], "--seed")])
 def test_bad_arguments_are_refused_before_anything_starts(tmp_path, args, flag):
     """The parser refuses (exit 2, the flag and its range named) without the environment: no
     process started, no run folder."""

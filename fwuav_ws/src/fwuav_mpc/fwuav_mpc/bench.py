@@ -103,15 +103,17 @@ def mpc_section(args) -> dict:
     new, old = runs["this solver"], runs["pre-#11"]
     speedup_med = old["solve_time_median_s"] / new["solve_time_median_s"]
     speedup_max = old["solve_time_max_s"] / new["solve_time_max_s"]
-    rtf = T / new["solve_time_max_s"]
+    later = [s["solve_time_s"] for s in new["solves"][1:]]  # period 0's solve is waited for (docs/model.md §8.3)
+    rtf = T / max(later) if later else None
     for n in names:
         r = runs[n]
         print(f"  {n}: solve time median {r['solve_time_median_s']:.3f} s ({r['solve_time_median_s'] / T:.1f} T), "
               f"max {r['solve_time_max_s']:.3f} s, CPU median {r['cpu_time_median_s']:.3f} s")
     print(f"  this solver vs pre-#11: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster (floor: median <= 1 s)")
-    print(f"  free-running real time: solving one period ahead (mpc_node ahead:=true), this solver keeps up with a "
-          f"simulator at up to about T / max solve = {rtf:.3f}x real time; ./fwuav bench --only realtime measures it "
-          f"over DDS")
+    if rtf is not None:
+        print(f"  free-running real time: solving one period ahead (mpc_node ahead:=true), this solver keeps up with a "
+              f"simulator at up to about T / (longest solve after period 0) = {rtf:.3f}x real time; ./fwuav bench "
+              f"--only realtime measures it over DDS")
     print(f"  load average before / after each run: {' | '.join(loads)}")
     result = {"periods": periods, "formulation": formulation, "T_s": T, "loadavg": loads,
               "this_solver": new, "paper_weights": runs["paper weights"], "pre_11_settings": old,

@@ -74,6 +74,7 @@ class CampaignConfig:
     tolerance: float  #: stabilised: weighted error at the last boundary <= tolerance
     mpc_iterations: int
     weighting: str = WEIGHTINGS[0]  #: the MPC cost's knot weights (problem.py)
+    mpc_solver: str = ""  #: the MPC's SolverOptions as sorted JSON (solver_settings); "" open loop
 
     def to_json(self) -> dict:
         d = asdict(self)
@@ -85,7 +86,23 @@ class CampaignConfig:
         d = dict(d)
         d["block_sizes"], d["scales"] = tuple(d["block_sizes"]), tuple(d["scales"])
         d.setdefault("weighting", "paper")  # a campaign written before the weighting was a setting used the paper's
+        d.setdefault("mpc_solver", NOT_RECORDED if d["controller"] == "mpc" else "")
         return CampaignConfig(**d)
+
+
+#: mpc_solver of a campaign written before the solver's settings were recorded: never resumed.
+NOT_RECORDED = "not recorded (written before the solver settings were part of a campaign)"
+
+
+def solver_settings(controller: str, mpc_iterations: int) -> str:
+    """The MPC's SolverOptions of a campaign as sorted JSON ("" open loop): the controller's defaults
+    with ``mpc_iterations`` and a wall-clock cap so large that it never binds (HUGE_BUDGET_S)."""
+    if controller != "mpc":
+        return ""
+    from .mpc import SolverOptions
+
+    return json.dumps(asdict(SolverOptions(max_iterations=mpc_iterations, time_budget_s=HUGE_BUDGET_S)),
+                      sort_keys=True)
 
 
 def orbit_block_maxima(variant: str) -> tuple[float, float, float, float]:
@@ -128,7 +145,7 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
         raise CampaignError(f"--weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
-                          float(tolerance), mpc_iterations, weighting)
+                          float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations))
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
@@ -156,9 +173,10 @@ def perturbed_state(state0, d: np.ndarray):
 _CACHE: dict = {}
 
 
-def _reference(variant: str, mpc_iterations: int, weighting: str):
-    """(orbit scenario, problem, solver) per worker process, built once."""
-    key = (variant, mpc_iterations, weighting)
+def _reference(variant: str, weighting: str, mpc_solver: str):
+    """(orbit scenario, problem, solver) per worker process, built once; the solver from the
+    campaign's recorded settings (solver_settings)."""
+    key = (variant, weighting, mpc_solver)
     if key not in _CACHE:
         from fwuav_sim.scenario import load_scenario
 
@@ -167,7 +185,8 @@ def _reference(variant: str, mpc_iterations: int, weighting: str):
 
         orbit = load_scenario(REFERENCE[variant])
         problem = problem_from(orbit, weighting=weighting)
-        solver = MpcSolver(problem, SolverOptions(max_iterations=mpc_iterations, time_budget_s=HUGE_BUDGET_S))
+        options = SolverOptions(**json.loads(mpc_solver)) if mpc_solver else SolverOptions()
+        solver = MpcSolver(problem, options)
         _CACHE[key] = (orbit, problem, solver)
     return _CACHE[key]
 
@@ -179,7 +198,7 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     from .problem import first_period_knots, shifted, weighted_error
 
     cfg, run_id = item
-    orbit, problem, solver = _reference(cfg.variant, cfg.mpc_iterations, cfg.weighting)
+    orbit, problem, solver = _reference(cfg.variant, cfg.weighting, cfg.mpc_solver)
     k = run_id % len(cfg.scales)
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)

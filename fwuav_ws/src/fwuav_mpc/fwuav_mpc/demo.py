@@ -86,7 +86,8 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
             for ln in lines[shown:]:
                 print(("\r" if tty else "") + f"  {ln}", flush=True)
             shown = len(lines)
-            now = f"  period {shown + 1}/{periods}: solving, then flying ..."
+            now = (f"  period {shown + 1}/{periods}: solving, then flying ..." if not free else
+                   f"  {shown} of {periods} periods solved; the simulator runs free at {real_time_factor:g}x ...")
             if shown < periods and now != progress:
                 print(now, end="\r" if tty else "\n", flush=True)
                 progress = now
@@ -176,7 +177,8 @@ def main(args) -> int:
                                     ("max_jacobians", args.max_jacobians),
                                     ("formulation", getattr(args, "formulation", None)),
                                     ("weighting", getattr(args, "weighting", None)),
-                                    ("extra_starts", getattr(args, "extra_starts", None))) if v is not None}
+                                    ("extra_starts", getattr(args, "extra_starts", None)),
+                                    ("seed", getattr(args, "seed", None))) if v is not None}
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods)
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
@@ -271,6 +273,13 @@ def print_summary(s: dict) -> None:
     if s["solve_time_median_s"] is not None:
         print(f"solve time median {s['solve_time_median_s']:.2f} s ({s['solve_time_median_over_T']:.1f} T), "
               f"max {s['solve_time_max_s']:.2f} s (load average {s['loadavg_at_end']})")
+    print("(iterations: summed over the descents of a solve; max_iterations is per descent)")
+    if s["real_time_factor"] is not None:
+        late = s["periods_flown_without_their_command"]
+        print(f"free-running at {s['real_time_factor']:g}x real time (a period every "
+              f"{s['flapping_period_s'] / s['real_time_factor']:.3f} s of wall time): "
+              + (f"periods {', '.join(map(str, late))} flew without their command (it came too late)" if late else
+                 "every period flew its own command (each period re-flown offline from the bag)"))
     if s["uncontrolled_status"]:
         print(f"uncontrolled: {s['uncontrolled_status']}")
     if s["error_uncontrolled_max"] is not None:

@@ -52,9 +52,11 @@ class SolverOptions:
         floor, W_i / ||r_i||). J is a sum of norms, kinked where a knot's residual vanishes; with
         c_i = W_i / ||r_i|| a knot driven close to zero takes over the step and the descent stalls
         in that kink (docs/model.md §8.2);
-    extra_starts, start_spread_rad, seed: besides the warm start, ``extra_starts`` descents from the
+    extra_starts, start_spread_rad, seed: besides the warm start, ``extra_starts`` starts at the
         warm start (or 0) plus uniform noise of +-start_spread_rad, drawn from (seed, period index);
-        the lowest J wins. J has many local minima of very different quality (docs/model.md §8.2), and
+        the lowest J wins. A start that costs more than Delta = 0 descends from 0, and a start already
+        descended from is skipped: after period 0 the perturbed starts usually cost more than 0, so a
+        solve is then in practice two descents, from the warm start and from 0. J has many local minima of very different quality (docs/model.md §8.2), and
         which one a single descent finds changes with any detail (the step count, the difference step).
         max_iterations and max_jacobians are per descent, so a solve does at most
         (1 + extra_starts) x max_jacobians Jacobians.
@@ -74,7 +76,7 @@ class SolverOptions:
     max_jacobians: int = 2
     time_budget_s: float = 600.0
     fd_step_rad: float = 1e-4
-    rtol: float = 1e-6
+    rtol: float = 1e-6  # 1e-4 before: the measurements of docs/model.md §8.2 were made with 1e-6
     refresh_below: float = 0.02
     damping0: float = 1e-4
     step_method: str = "cholesky"
@@ -232,7 +234,9 @@ class MpcSolver:
                 break  # the cap binds for the whole solve; a diverging Delta = 0 prediction for every start
         k_best, best = min(((k, r) for k, r in runs if not r.duplicate), key=lambda kr: kr[1].cost)
         n = sum(not r.duplicate for _, r in runs)
-        message = best.message + (f"; best of {n} starts (start {k_best})" if len(runs) > 1 else "")
+        skipped = len(runs) - n  # starts that came back to one already descended from
+        message = best.message + (f"; best of {n} descent{'s' if n > 1 else ''} from {len(runs)} starts (start {k_best}"
+                                  f"{f', {skipped} already descended from' if skipped else ''})" if len(runs) > 1 else "")
         return SolveResult(best.z, best.cost, best.cost_at_zero, sum(r.iterations for _, r in runs), best.success,
                            message, time.perf_counter() - t_start, best.history, sum(r.rollouts for _, r in runs),
                            sum(r.jacobians for _, r in runs), any(r.wall_cap_bound for _, r in runs),

@@ -9,10 +9,10 @@ The status message ends with the solve time as a multiple of the flapping period
 ``period P: ...``.
 
 With ``ahead`` it answers period 0 from its boundary state (the simulator waits for that one,
-sim_node ``wait_first_command``) and every later period one period early: on the boundary state of
-period p it predicts the state at the next boundary with the command it sent for p
-(problem.predict_boundary) and solves period p + 1 from there, so a free-running simulator gets
-each command before its period starts as long as a solve takes less than T / real_time_factor.
+sim_node ``wait_first_command``) and every later period one period early, from the next boundary
+predicted with the command sent (schedule.AnswerSchedule decides what is solved from which state),
+so a free-running simulator gets each command before its period starts as long as a solve takes
+less than T / real_time_factor.
 """
 from __future__ import annotations
 
@@ -25,13 +25,13 @@ from rclpy.node import Node
 
 from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
-from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 
 from .mpc import MpcSolver, SolverOptions
-from .problem import first_period_knots, predict_boundary, problem_from, shifted
+from .problem import first_period_knots, problem_from, shifted
+from .schedule import AnswerSchedule
 from .tracking import reference_rows, states18, tracking_error
 
 PARAMS = [
@@ -77,11 +77,7 @@ class MpcNode(Node):
                                                             time_budget_s=v["time_budget_s"],
                                                             fd_step_rad=v["fd_step_rad"],
                                                             extra_starts=v["extra_starts"], seed=v["seed"]))
-        self.periods = v["periods"]
-        self.ahead = v["ahead"]
-        self.sent: dict[int, np.ndarray] = {}  # period -> the knots commanded (for the prediction ahead)
-        self.pending: list[tuple[int, float, BodyState]] = []
-        self.answered: set[int] = set()
+        self.schedule = AnswerSchedule(self.problem, v["periods"], v["ahead"])
         self.z_prev: np.ndarray | None = None
         topic, msg_type = ros_io.TOPICS["body_state"]
         self.create_subscription(msg_type, topic, self._on_state, ros_io.QOS["body_state"])
@@ -98,12 +94,8 @@ class MpcNode(Node):
 
     def _on_state(self, msg) -> None:
         self.publish_tracking_error(msg)
-        p = msg.period_index
-        if msg.substep_index == 0 and self.wanted(p if not self.ahead or p not in self.answered else p + 1):
-            self.pending.append((p, msg.time_s, ros_io.body_state_from_message(msg)))
-
-    def wanted(self, period: int) -> bool:
-        return period not in self.answered and (self.periods == 0 or period < self.periods)
+        if msg.substep_index == 0:
+            self.schedule.on_boundary(msg.period_index, msg.time_s, ros_io.body_state_from_message(msg))
 
     def publish_tracking_error(self, msg) -> None:
         """The error of this body state against the reference orbit (tracking.tracking_error)."""
@@ -129,10 +121,10 @@ class MpcNode(Node):
                 f"solver error ({type(exc).__name__}: {exc}): sending Delta = 0", time.perf_counter() - t_start
         why += f"; solve {wall:.3g} s = {wall / pb.T_s:.3g} T"  # solve time / flapping period (docs/model.md §8)
         self.z_prev = z
-        self.sent[period] = first_period_knots(pb, z)
-        self.pub_cmd.publish(ros_io.command_message(period, t0_s, pb.T_s, self.sent[period], J, t0_s))
+        knots = first_period_knots(pb, z)
+        self.pub_cmd.publish(ros_io.command_message(period, t0_s, pb.T_s, knots, J, t0_s))
         self.pub_status.publish(ros_io.status_message(period, t0_s, wall, it, J, J0, ok, why))
-        self.answered.add(period)
+        self.schedule.sent(period, knots)
         print(f"period {period}: J {J0:.4g} -> {J:.4g} in {wall:.2f} s, {it} iterations, "
               f"max|Delta| {np.abs(z).max():.3f} rad, {'ok' if ok else 'FALLBACK'}: {why}", flush=True)
 
@@ -140,22 +132,14 @@ class MpcNode(Node):
         print("mpc ready", flush=True)
         while not stop.requested:
             self.executor_.spin_once(timeout_sec=0.05)
-            while self.pending and not stop.requested:
-                period, t0, state = self.pending.pop(0)
-                if self.wanted(period):
-                    self.answer(period, t0, state)  # the first period: the simulator waits for it
-                if self.ahead and self.wanted(period + 1) and period in self.sent:
-                    self.answer_ahead(period, t0, state)
+            for job in self.schedule.jobs():
+                if stop.requested:
+                    break
+                if job.state is None:
+                    print(f"mpc: period {job.period} not answered ahead: {job.why}", flush=True)
+                else:
+                    self.answer(job.period, job.t0_s, job.state)
         return 0
-
-    def answer_ahead(self, period: int, t0_s: float, state: BodyState) -> None:
-        """Solve period + 1 from its boundary state predicted with the command sent for ``period``."""
-        try:
-            nxt = predict_boundary(self.problem, state, t0_s, self.sent[period])
-        except ParameterError as exc:
-            print(f"period {period + 1}: not answered ahead: {exc}", flush=True)
-            return
-        self.answer(period + 1, t0_s + self.problem.T_s, nxt)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -49,7 +49,7 @@ WEIGHTINGS = ("boundaries", "paper")
 INTERIOR_WEIGHT = 3e-4
 
 
-def knot_weights(n_knots: int, n_s: int = 10, weighting: str = "paper") -> np.ndarray:
+def knot_weights(n_knots: int, n_s: int = 10, weighting: str = WEIGHTINGS[0]) -> np.ndarray:
     """W_i, i = 1..N_p, normalized to sum 1 (docs/model.md §8, §8.2): 'paper' 10^linspace(-0.5, 1, N_p);
     'boundaries' 1 at the period boundaries (i a multiple of n_s), INTERIOR_WEIGHT elsewhere."""
     if weighting == "paper":

@@ -28,7 +28,7 @@ def problem(orbit):
 
 def test_problem_is_the_papers(problem):
     assert problem.n_z == 108 and problem.n_knots == 20
-    w = knot_weights(20)
+    w = knot_weights(20, weighting="paper")
     assert w.sum() == pytest.approx(1.0) and np.all(np.diff(w) > 0)
     assert w[-1] / w[0] == pytest.approx(10 ** 1.5)
     assert list(W_X) == [15.0] * 3 + [1.5] * 9 + [5.0] * 3 + [1.0] * 3
@@ -40,7 +40,8 @@ def test_boundaries_weighting_is_the_default(orbit, problem):
     assert problem.weighting == "boundaries" and w.sum() == pytest.approx(1.0)
     assert np.flatnonzero(w == w.max()).tolist() == [9, 19]
     np.testing.assert_allclose(np.delete(w, [9, 19]), INTERIOR_WEIGHT * w.max(), rtol=1e-15)
-    np.testing.assert_array_equal(problem_from(orbit, weighting="paper").W_i, knot_weights(20))
+    np.testing.assert_array_equal(problem_from(orbit, weighting="paper").W_i, knot_weights(20, weighting="paper"))
+    np.testing.assert_array_equal(w, knot_weights(20))
     w3 = problem_from(orbit, horizon_periods=3).W_i
     assert np.flatnonzero(w3 == w3.max()).tolist() == [9, 19, 29] and w3.sum() == pytest.approx(1.0)
 
@@ -178,19 +179,22 @@ def test_the_best_start_wins_and_a_solve_is_a_pure_function_of_its_inputs(proble
     assert not np.array_equal(solver.start_points(problem.T_s, None)[1], points[1])  # another period
 
 
-@pytest.mark.parametrize("norm", [0.0, 1e-12, 1e-4, 1e-3, 0.05, 2.0])
-def test_step_weights_are_the_smoothed_norms(norm):
-    """c_i = W_i / sqrt(||r_i||^2 + mu^2): at most W_i / mu for a vanishing residual (the unsmoothed
-    weight W_i / ||r_i|| grows without bound there), and the reweighted norm's W_i / ||r_i|| far from 0."""
-    W = np.array([0.25, 0.75])
-    norms = np.array([norm, 0.1])
+def test_step_weights_bound_a_vanishing_residual_and_keep_the_others():
+    """A knot whose residual vanishes weighs at most W_i / mu in the step model (unsmoothed, its
+    weight grows as 1 / ||r_i|| up to the floor 1e-9 + 1e-6 max ||r||); the weight falls with the
+    residual; far from zero it is the reweighted norm's W_i / ||r_i|| (docs/model.md §8.2)."""
     mu = SolverOptions().norm_smoothing
+    norms = np.array([0.0, 1e-12, 1e-6, 1e-4, 1e-3, 0.03, 0.1, 2.0])
+    W = np.full(len(norms), 0.5)
     c = step_weights(W, norms, mu)
-    assert np.all(c <= W / mu) and c[0] == pytest.approx(W[0] / np.hypot(norm, mu), rel=1e-15)
-    if norm >= 30 * mu:
-        assert c[0] == pytest.approx(W[0] / norm, rel=1e-3)
-    legacy = step_weights(W, norms, 0.0)  # pre-#11: W_i / max(||r_i||, 1e-9 + 1e-6 max ||r||)
-    assert legacy[0] == pytest.approx(W[0] / max(norm, 1e-9 + 1e-6 * norms.max()), rel=1e-15)
+    assert np.all(np.isfinite(c)) and np.all(c <= W / mu) and np.all(np.diff(c) <= 0) and np.all(np.diff(c[2:]) < 0)
+    far = norms >= 30 * mu
+    np.testing.assert_allclose(c[far], W[far] / norms[far], rtol=1e-3)
+    legacy = step_weights(W, norms, 0.0)
+    assert legacy[1] > 100 * W[1] / mu  # the pull the smoothing removes (floor 1e-9 + 1e-6 max ||r||)
+    np.testing.assert_allclose(legacy[far], W[far] / norms[far], rtol=1e-12)
+
+
 def test_box_qp_matches_bvls(rng):
     """The step subproblem's active-set solver against scipy's BVLS on random bounded least squares."""
     from scipy.optimize import lsq_linear

@@ -204,9 +204,17 @@ def test_an_unknown_sixth_control_target_is_refused():
         SimSettings(sixth_control="psi_x")
 
 
-@pytest.mark.parametrize("named, slot", [(4, (4, 0.4)), (5, (5, 0.5)), (6, (4, 0.4)), (3, (4, 0.4))])
-def test_a_command_is_checked_against_this_period_or_the_next(named, slot):
-    """A controller one period ahead may send the next period's command (docs/model.md §8.3); any
-    other period is checked against the current one, so check_command refuses it."""
-    period, start = command_slot(named, 4, 0.4, 0.1)
-    assert period == slot[0] and start == pytest.approx(slot[1], abs=1e-15)
+@pytest.mark.parametrize("named, accepted", [(4, True), (5, True), (6, False), (3, False)])
+def test_a_command_for_this_period_or_the_next_is_accepted(named, accepted):
+    """The simulator at the start of period 4 accepts a command for period 4 or for period 5 (a
+    controller one period ahead, docs/model.md §8.3), each at its own start time; any other period is
+    refused with the period it expected."""
+    T, current = 0.085, 4
+    period, start = command_slot(named, current, current * T, T)
+    times = named * T + np.arange(N_S + 1) * T / N_S  # the command's own period
+    args = (named, named * T, times, _knots().reshape(-1), period, start, T, SimSettings())
+    if accepted:
+        np.testing.assert_array_equal(check_command(*args), _knots())
+    else:
+        with pytest.raises(CommandError, match=f"period_index {named}: expected {current}"):
+            check_command(*args)

@@ -9,6 +9,8 @@ import argparse
 
 from fwuav_sim.verb import count
 
+from .demo import ranged
+
 NAME = "bench"
 HELP = "benchmark the flight model, the simulator node + recorder and the MPC"
 SECTIONS = ("model", "node", "mpc", "realtime")
@@ -28,7 +30,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="MPC problem of the mpc section (docs/model.md §8): paper (sixth control on psi_0, "
                              "|Delta| <= 0.2) or authors (their code: sixth control on psi_m, Delta changing <= "
                              "0.05 rad per interval); the closed loop flies Delta as the formulation defines it")
-    parser.add_argument("--rt-factors", type=float, nargs="+", default=(0.05, 0.1, 0.15, 0.2), metavar="R",
+    parser.add_argument("--rt-factors", type=ranged(float, 0.0, 10.0, lo_open=True), nargs="+",
+                        default=(0.05, 0.1, 0.15, 0.2), metavar="R",
                         help="realtime section: real-time factors of the free-running closed loop over DDS "
                              "(default 0.05 0.1 0.15 0.2)")
     parser.add_argument("--rt-periods", type=count(1), default=6, help="realtime section: periods per run (default 6)")

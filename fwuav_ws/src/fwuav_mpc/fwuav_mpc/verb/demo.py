@@ -6,9 +6,11 @@ import math
 
 NAME = "demo"
 HELP = "the paper's closed loop: sim + MPC + recorder, figures and a summary"
-DESCRIPTION = ("Flies the paper's initial state with MPC in lock-step and without control; writes the bag, "
-               "the Fig. 4 figures and summary.json into runs/<timestamp>/. Exits 1 if the flight was not "
-               "stabilised (last boundary error above the initial one, or a period fell back to Delta = 0).")
+DESCRIPTION = ("Flies the paper's initial state with MPC (in lock-step, or with --real-time-factor against a "
+               "free-running simulator, the MPC one period ahead) and without control; writes the bag, the Fig. 4 "
+               "figures and summary.json into runs/<timestamp>/. Exits 1 if the flight was not stabilised (last "
+               "boundary error above the initial one, a period without its command or flown without it, or a "
+               "period fell back to Delta = 0).")
 
 
 def ranged(kind: type, lo: float, hi: float, lo_open: bool = False):
@@ -64,14 +66,16 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "600); the result depends on machine load only if it binds, which the status flags")
     parser.add_argument("--variant", choices=["paper", "consistent"], default="paper",
                         help="model variant of simulator and MPC (consistent: reference orbit_consistent_varying)")
-    parser.add_argument("--formulation", type=formulation, default="paper",
+    parser.add_argument("--formulation", type=formulation, default="paper", metavar="{paper,authors}",
                         help="MPC problem (docs/model.md §8): paper (default) or authors (their code: sixth control "
                              "on psi_m, slope-limited Delta; the simulator then flies the sixth control on psi_m)")
-    parser.add_argument("--weighting", type=weighting, default=None,
+    parser.add_argument("--weighting", type=weighting, default=None, metavar="{boundaries,paper}",
                         help="knot weights of the MPC cost (docs/model.md §8.2): boundaries (default: the period "
                              "boundaries, where the error is measured) or paper (10^linspace(-0.5, 1, 20))")
     parser.add_argument("--extra-starts", type=ranged(int, 0, 100), default=None,
                         help="work budget: MPC descents besides the warm start, 0..100 (default: the node's, 2)")
+    parser.add_argument("--seed", type=ranged(int, 0, 2**31 - 1), default=None,
+                        help="seed of the MPC's perturbed starts (default: the node's, 0)")
     parser.add_argument("--real-time-factor", type=ranged(float, 0.0, 10.0), default=0.0,
                         help="0 (default): lock-step; R in (0, 10]: the simulator runs free at R x real time after the "
                              "first period's command and the MPC solves one period ahead (docs/model.md §8.3); the "

@@ -1,0 +1,102 @@
+"""What the MPC node solves, from which state (schedule.AnswerSchedule, docs/model.md §8.3), without
+ROS: lock-step answers every boundary from its measured state; one period ahead answers the first
+boundary from its state and then period p + 1 from the boundary predicted by flying the command
+sent for p (Delta = 0 if none was sent), dropping boundaries whose periods have begun."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fwuav_mpc.problem import problem_from
+from fwuav_mpc.schedule import AnswerSchedule
+from fwuav_sim.model.kinematics import DeltaSchedule
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.state import BodyState
+from fwuav_sim.scenario import load_scenario
+
+
+@pytest.fixture(scope="module")
+def orbit():
+    return load_scenario("hover_abdomen")
+
+
+@pytest.fixture(scope="module")
+def problem(orbit):
+    return problem_from(orbit)
+
+
+def knots_for(problem, period: int) -> np.ndarray:
+    k = np.zeros((6, problem.n_s + 1))
+    k[:, 1:-1] = 1e-3 * (period + 1) * np.sin(np.arange(problem.n_s - 1) + np.arange(6)[:, None])
+    return k
+
+
+def flown(orbit, problem, state: BodyState, t0: float, knots: np.ndarray) -> np.ndarray:
+    """The state one period later, flown here independently of the schedule."""
+    d = DeltaSchedule(knots[None], t0_s=t0, dt_s=problem.T_s / problem.n_s, sixth=problem.sixth)
+    tr = simulate(orbit.model, orbit.kinematics, state, 1, problem.substeps_per_period, delta=d, t0_s=t0)
+    return tr.state_at(problem.substeps_per_period).to_vector()
+
+
+def answer_all(schedule, problem):
+    out = []
+    for job in schedule.jobs():
+        out.append(job)
+        schedule.sent(job.period, knots_for(problem, job.period))
+    return out
+
+
+def test_lockstep_answers_every_boundary_from_its_measured_state(orbit, problem):
+    s = AnswerSchedule(problem, periods=2)
+    T = problem.T_s
+    for p in range(3):  # boundary 2 is past the last period asked for
+        s.on_boundary(p, p * T, orbit.state0)
+        jobs = answer_all(s, problem)
+        assert [(j.period, j.t0_s) for j in jobs] == ([(p, p * T)] if p < 2 else [])
+        assert all(j.state is orbit.state0 for j in jobs)
+    s.on_boundary(1, T, orbit.state0)  # a repeated boundary is not answered twice
+    assert answer_all(s, problem) == []
+
+
+def test_ahead_answers_the_first_boundary_then_the_next_period_from_its_prediction(orbit, problem):
+    s = AnswerSchedule(problem, periods=3, ahead=True)
+    T, x0 = problem.T_s, orbit.state0
+    s.on_boundary(0, 0.0, x0)
+    first, second = answer_all(s, problem)
+    assert (first.period, first.state) == (0, x0)
+    assert (second.period, second.t0_s) == (1, pytest.approx(T))
+    np.testing.assert_allclose(second.state.to_vector(), flown(orbit, problem, x0, 0.0, knots_for(problem, 0)),
+                               rtol=0, atol=1e-12)
+    measured = second.state  # the simulator flew period 0 with its command
+    s.on_boundary(1, T, measured)
+    (third,) = answer_all(s, problem)
+    assert third.period == 2
+    np.testing.assert_allclose(third.state.to_vector(), flown(orbit, problem, measured, T, knots_for(problem, 1)),
+                               rtol=0, atol=1e-12)
+    s.on_boundary(2, 2 * T, third.state)  # period 3 is past periods = 3
+    assert answer_all(s, problem) == []
+
+
+def test_ahead_drops_boundaries_whose_periods_have_begun_and_predicts_delta_zero_without_a_command(orbit, problem):
+    """A solver that fell behind: boundaries 0..2 arrive before it looks. Only the newest counts; no
+    command was sent for period 2, so the simulator flies Delta = 0 there, and so does the prediction."""
+    s = AnswerSchedule(problem, ahead=True)
+    T, x0 = problem.T_s, orbit.state0
+    s.sent(0, knots_for(problem, 0))
+    s.sent(1, knots_for(problem, 1))
+    for p in range(3):
+        s.on_boundary(p, p * T, x0)
+    (job,) = answer_all(s, problem)
+    assert job.period == 3 and job.t0_s == pytest.approx(3 * T)
+    np.testing.assert_allclose(job.state.to_vector(), flown(orbit, problem, x0, 2 * T, np.zeros((6, problem.n_s + 1))),
+                               rtol=0, atol=1e-12)
+
+
+def test_a_prediction_that_leaves_the_envelope_is_not_answered_and_says_why(orbit, problem):
+    s = AnswerSchedule(problem, ahead=True)
+    s0 = orbit.state0
+    wild = BodyState(s0.x, s0.R, s0.x_dot, s0.Omega + 400.0)
+    s.sent(0, knots_for(problem, 0))
+    s.on_boundary(0, 0.0, wild)
+    (job,) = list(s.jobs())
+    assert job.period == 1 and job.state is None and "prediction of the next boundary" in job.why
