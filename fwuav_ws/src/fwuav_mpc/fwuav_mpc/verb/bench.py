@@ -7,9 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import count
-
-from .demo import ranged
+from fwuav_sim.verb import count, ranged
 
 NAME = "bench"
 HELP = "benchmark the flight model, the simulator node + recorder and the MPC"

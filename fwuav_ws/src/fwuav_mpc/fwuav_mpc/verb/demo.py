@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 import argparse
-import math
+
+from fwuav_sim.verb import ranged
 
 NAME = "demo"
 HELP = "the paper's closed loop: sim + MPC + recorder, figures and a summary"
@@ -11,25 +12,6 @@ DESCRIPTION = ("Flies the paper's initial state with MPC (in lock-step, or with 
                "figures and summary.json into runs/<timestamp>/. Exits 1 if the flight was not stabilised (last "
                "boundary error above the initial one, a period without its command or flown without it, or a "
                "period fell back to Delta = 0).")
-
-
-def ranged(kind: type, lo: float, hi: float, lo_open: bool = False):
-    """An argparse type: ``kind`` in [lo, hi] ((lo, hi] with lo_open). argparse puts the flag in
-    front of the message: "argument --time-budget: must be in (0, 3600], got -5"."""
-    span = f"{'(' if lo_open else '['}{lo:g}, {hi:g}]"
-
-    def parse(text: str):
-        try:
-            v = kind(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected {'an integer' if kind is int else 'a number'} in {span}, "
-                                             f"got {text!r}") from None
-        if not (math.isfinite(v) and (lo < v if lo_open else lo <= v) and v <= hi):
-            raise argparse.ArgumentTypeError(f"must be in {span}, got {text}")
-        return v
-
-    parse.__name__ = kind.__name__  # argparse names the type in its messages
-    return parse
 
 
 #: problem.FORMULATIONS' and problem.WEIGHTINGS' names (not imported: the parser runs before the workspace

@@ -7,8 +7,29 @@ errors work before the environment is set up; its ``main`` imports the code that
 from __future__ import annotations
 
 import argparse
+import math
 from types import ModuleType
 from typing import Callable
+
+
+def ranged(kind: type, lo: float, hi: float, lo_open: bool = False):
+    """An argparse type: ``kind`` in [lo, hi] ((lo, hi] with lo_open). argparse puts the flag in
+    front of the message: "argument --time-budget: must be in (0, 3600], got -5"."""
+    fmt = (lambda v: str(int(v))) if kind is int else (lambda v: f"{v:g}")  # noqa: E731
+    span = f"{'(' if lo_open else '['}{fmt(lo)}, {fmt(hi)}]"
+
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {'an integer' if kind is int else 'a number'} in {span}, "
+                                             f"got {text!r}") from None
+        if not (math.isfinite(v) and (lo < v if lo_open else lo <= v) and v <= hi):
+            raise argparse.ArgumentTypeError(f"must be in {span}, got {text}")
+        return v
+
+    parse.__name__ = kind.__name__  # argparse names the type in its messages
+    return parse
 
 
 def parser_for(verb: ModuleType, prog: str | None = None) -> argparse.ArgumentParser:
