@@ -11,14 +11,8 @@ import pytest
 from fwuav_mpc.bench import closed_loop
 from fwuav_mpc.mpc import SolverOptions
 from fwuav_mpc.problem import problem_from
-from fwuav_sim.scenario import load_scenario
 
 FLOOR_3T, FLOOR_6T = 0.023, 0.015
-
-
-@pytest.fixture(scope="module")
-def orbit():
-    return load_scenario("hover_abdomen")
 
 
 @pytest.mark.parametrize("substeps, seed", [(100, 0), (200, 0), (100, 1)])

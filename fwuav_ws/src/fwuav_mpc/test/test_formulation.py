@@ -16,11 +16,6 @@ from fwuav_sim.session import Session, SimSettings
 
 
 @pytest.fixture(scope="module")
-def orbit():
-    return load_scenario("hover_abdomen")
-
-
-@pytest.fixture(scope="module")
 def authors(orbit):
     return problem_from(orbit, formulation="authors")
 

@@ -16,16 +16,6 @@ from fwuav_sim.scenario import load_scenario
 from fwuav_sim.session import Session, SimSettings
 
 
-@pytest.fixture(scope="module")
-def orbit():
-    return load_scenario("hover_abdomen")
-
-
-@pytest.fixture(scope="module")
-def problem(orbit):
-    return problem_from(orbit)
-
-
 def test_problem_is_the_papers(problem):
     assert problem.n_z == 108 and problem.n_knots == 20
     w = knot_weights(20, weighting="paper")

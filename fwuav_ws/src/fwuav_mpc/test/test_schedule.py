@@ -7,22 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fwuav_mpc.problem import problem_from
 from fwuav_mpc.schedule import AnswerSchedule
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
-from fwuav_sim.scenario import load_scenario
-
-
-@pytest.fixture(scope="module")
-def orbit():
-    return load_scenario("hover_abdomen")
-
-
-@pytest.fixture(scope="module")
-def problem(orbit):
-    return problem_from(orbit)
 
 
 def knots_for(problem, period: int) -> np.ndarray:
