@@ -9,8 +9,6 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import DeltaSchedule
-from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
@@ -19,36 +17,20 @@ from .mpc import LEGACY_OPTIONS, MpcSolver, SolverOptions
 from .problem import first_period_knots, problem_from, shifted, weighted_error
 
 
-def fly_period(session: Session, knots: np.ndarray, sixth: str = "psi_0") -> str | None:
-    """``session.fly_period(knots)`` with the sixth control on ``sixth`` (the problem's formulation):
-    the simulator's Session applies the paper's psi_0; for 'psi_m' (formulation 'authors') the same
-    one-period flight is done here with that schedule, and as there a flight that leaves the
-    envelope leaves the session where it was. Returns the divergence message or None."""
-    if sixth == "psi_0":
-        return session.fly_period(knots).status
-    sc, S = session.scenario, session.settings.substeps_per_period
-    t0 = session.period_start_s
-    delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=session.T_s / (knots.shape[1] - 1), sixth=sixth)
-    traj = simulate(sc.model, sc.kinematics, session.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope)
-    if traj.status[0] is None:
-        session.state = traj.state_at(S)
-        session.period_index += 1
-    return traj.status[0]
-
-
 def closed_loop(problem, options: SolverOptions, periods: int, initial: str | Scenario = "paper_initial") -> dict:
     """Fly ``periods`` periods under MPC from ``initial`` (a scenario or its name); the error at every
     boundary and every solve's record. The flight applies Delta as the problem's formulation does
     (its sixth control), with the problem's substeps per period."""
     solver = MpcSolver(problem, options)
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
-    session = Session(scenario, SimSettings(substeps_per_period=problem.substeps_per_period))
+    session = Session(scenario, SimSettings(substeps_per_period=problem.substeps_per_period,
+                                            sixth_control=problem.sixth))
     errors = [float(weighted_error(problem, session.state, 0.0)[0])]
     solves, z = [], None
     for _ in range(periods):
         r = solver.solve(session.state, session.period_start_s, None if z is None else shifted(problem, z))
         z = r.z
-        fly_period(session, first_period_knots(problem, r.z), problem.sixth)
+        session.fly_period(first_period_knots(problem, r.z))
         errors.append(float(weighted_error(problem, session.state, session.period_start_s)[0]))
         solves.append({"solve_time_s": r.solve_time_s, "cpu_time_s": r.cpu_time_s, "iterations": r.iterations,
                        "jacobians": r.jacobians, "starts": r.starts,

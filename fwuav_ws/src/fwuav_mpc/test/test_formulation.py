@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from fwuav_mpc.bench import closed_loop, fly_period
+from fwuav_mpc.bench import closed_loop
 from fwuav_mpc.mpc import MpcSolver, SolverOptions, box_qp, ineq_qp, jacobian
 from fwuav_mpc.problem import knot_states, knots_of, problem_from, weighted_error
 from fwuav_sim.model.params import ParameterError
@@ -96,10 +96,10 @@ def test_authors_closed_loop_lowers_the_error_and_is_deterministic(authors):
     opts = SolverOptions(max_jacobians=2)
     a = closed_loop(authors, opts, 2)
     b = closed_loop(authors, opts, 2)
-    free = Session(load_scenario("paper_initial"), SimSettings())
+    free = Session(load_scenario("paper_initial"), SimSettings(sixth_control="psi_m"))
     open_loop = []
     for _ in range(2):
-        fly_period(free, np.zeros((6, 11)), "psi_m")
+        free.fly_period(np.zeros((6, 11)))
         open_loop.append(float(weighted_error(authors, free.state, free.period_start_s)[0]))
     err = a["errors"]
     assert err[1] < open_loop[0] and err[2] < open_loop[1]
@@ -121,21 +121,3 @@ def test_the_command_line_names_the_same_formulations_and_weightings():
     p = argparse.ArgumentParser()
     bench.add_arguments(p)
     assert next(a for a in p._actions if a.dest == "formulation").choices == tuple(FORMULATIONS)
-
-
-def test_in_process_flight_is_the_sessions_when_the_sixth_control_is_idle(rng):
-    """bench.fly_period with psi_m is the simulator Session's own period (bit for bit) when the
-    sixth control is zero, and differs from it when it is not."""
-    knots = np.zeros((6, 11))
-    knots[:5, 1:-1] = 0.03 * rng.standard_normal((5, 9))
-    a, b = (Session(load_scenario("paper_initial"), SimSettings()) for _ in range(2))
-    assert fly_period(a, knots, "psi_m") is None
-    b.fly_period(knots)
-    assert a.period_index == b.period_index == 1
-    for x, y in zip(a.state, b.state):
-        np.testing.assert_array_equal(x, y)
-    knots[5, 1:-1] = 0.03
-    c, d = (Session(load_scenario("paper_initial"), SimSettings()) for _ in range(2))
-    fly_period(c, knots, "psi_m")
-    d.fly_period(knots)
-    assert np.abs(c.state.Omega - d.state.Omega).max() > 1e-4
