@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_sim.model.state import BodyState
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 
@@ -107,12 +106,11 @@ def mpc_section(args) -> dict:
 
 def realtime_section(args) -> dict:
     """The free-running closed loop over DDS (recorder, MPC ahead, simulator; demo.fly_closed_loop) at
-    each real-time factor of ``--rt-factors``: the loop holds at a factor when every period flew its
-    own command (demo.not_flown_as_commanded) and the error at the last boundary is below the
-    initial one. Solve times depend on the machine and its load, so this is a measurement."""
+    each real-time factor of ``--rt-factors``: the loop holds at a factor when the demo would call the
+    flight stabilised (demo.outcome: every period flew its own command, demo.not_flown_as_commanded,
+    and the error at the last boundary is below the initial one). Solve times depend on the machine
+    and its load, so this is a measurement."""
     import tempfile
-
-    from fwuav_sim.figures import load_series
 
     from . import demo
 
@@ -121,34 +119,25 @@ def realtime_section(args) -> dict:
     print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (MPC one period "
           f"ahead, sim_node lockstep:=false wait_first_command:=true)")
     rows, loads = [], [_load()]
-    problem = problem_from(load_scenario("hover_abdomen"))
     with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
         for rtf in factors:
             out = Path(tmp) / f"rtf{rtf:g}"
             out.mkdir()
             scenario = demo.demo_scenario(out, "paper", periods)
             run = demo.fly_closed_loop(out, scenario, periods, "paper", {}, rtf)
-            sc = load_scenario(str(scenario))
-            ctrl = load_series(out / "bag")
-            cmds, status = demo.commands_and_status(out / "bag")
-            late = demo.not_flown_as_commanded(sc, ctrl, cmds, periods, "psi_0")
-            S = sc.substeps_per_period
-            rows_b = [p * S for p in range(periods + 1) if p * S < len(ctrl["t"])]
-            X = BodyState(ctrl["x"][rows_b], ctrl["R"][rows_b], ctrl["x_dot"][rows_b], ctrl["Omega"][rows_b])
-            errors = [float(e) for e in weighted_error(problem, X, 0.0)]
-            times = [s.solve_time_s for s in status]
-            held = (not late and run["sim_rc"] == 0 and len(errors) == periods + 1 and errors[-1] < errors[0]
-                    and sorted(c.period_index for c in cmds) == list(range(periods)))
-            rows.append({"real_time_factor": rtf, "held": held, "late_periods": late, "errors": errors,
+            flight = demo.analyse(out, scenario, periods, "paper", "paper")
+            held, _ = demo.outcome(flight.boundaries, flight.solves, flight.cmds, periods, run["sim_rc"], flight.late)
+            errors = [b["error_controlled"] for b in flight.boundaries]
+            times = [v["solve_time_s"] for v in flight.solves]
+            rows.append({"real_time_factor": rtf, "held": held, "late_periods": flight.late, "errors": errors,
                          "solve_time_median_s": float(np.median(times)) if times else None,
                          "solve_time_max_s": float(np.max(times)) if times else None,
-                         "period_wall_s": float(problem.T_s / rtf)})
+                         "period_wall_s": float(flight.T / rtf)})
             loads.append(_load())
-            r = rows[-1]
+            r, last = rows[-1], next((e for e in reversed(errors) if e is not None), float("nan"))
             print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'}; period {r['period_wall_s']:.3f} s wall, solves median "
                   f"{r['solve_time_median_s'] or float('nan'):.3f} s, max {r['solve_time_max_s'] or float('nan'):.3f} s; "
-                  f"late periods {late or 'none'}; error at the last boundary reached "
-                  f"{errors[-1]:.4f}", flush=True)
+                  f"late periods {flight.late or 'none'}; error at the last boundary reached {last:.4f}", flush=True)
     held = [r["real_time_factor"] for r in rows if r["held"]]
     best = max(held) if held else None
     print(f"  highest factor held: {best if best is not None else 'none'} (of {', '.join(f'{f:g}' for f in factors)}); "

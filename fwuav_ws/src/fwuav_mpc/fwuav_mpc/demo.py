@@ -14,6 +14,7 @@ import sys
 import time
 from datetime import datetime, timezone
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import yaml
@@ -158,6 +159,64 @@ def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int
     return not why, why
 
 
+class Flight(NamedTuple):
+    """A recorded closed-loop flight beside the uncontrolled one from the same state, as the demo
+    reports it: the recorded series (figures.load_series), the uncontrolled rows and status, the
+    reference rows X_ref (S, 18), the weighted errors of every sample, the recorded commands, the
+    boundary and solve records of summary.json, the periods flown without their command, S and T [s]."""
+
+    ctrl: dict
+    free_rows: dict
+    free_status: str | None
+    X_ref: np.ndarray
+    err_c: np.ndarray
+    err_u: np.ndarray
+    cmds: list
+    boundaries: list
+    solves: list
+    late: list
+    S: int
+    T: float
+
+
+def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: str) -> Flight:
+    """The flight recorded in out/bag from ``scenario`` (the demo's and ``./fwuav bench --only realtime``'s)."""
+    ctrl = load_series(out / "bag")
+    sc = load_scenario(str(scenario))
+    S = sc.substeps_per_period
+    T = float(sc.kinematics.T)
+    free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
+    n_free = int(free.n_valid[0])
+    free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
+    X_ref = reference_rows(load_scenario(REFERENCE[variant]), S)
+    Xc = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
+    Xu = states18(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"])
+    err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)
+    err_u = np.linalg.norm(W_X * (Xu - X_ref[np.arange(len(Xu)) % S]), axis=1)
+    cmds, status = commands_and_status(out / "bag")
+    boundaries = []
+    for p in range(periods + 1):
+        b = {"period": p, "t_s": p * T,
+             "error_controlled": finite(err_c[p * S]) if p * S < len(err_c) else None,
+             "error_uncontrolled": finite(err_u[p * S]) if p * S < len(err_u) else None}
+        if b["error_controlled"] is None:
+            b["error_controlled_reason"] = "not recorded (the controlled flight did not reach this boundary)"
+        if b["error_uncontrolled"] is None:
+            b["error_uncontrolled_reason"] = f"diverged: {free.status[0]}"
+        boundaries.append(b)
+    solves = []
+    for s in status:
+        v = {"period": s.period_index, "solve_time_s": s.solve_time_s, "solve_time_over_T": s.solve_time_s / T,
+             "iterations": s.iterations, "cost_at_zero": finite(s.cost_at_zero), "cost": finite(s.cost),
+             "success": s.success, "wall_cap_bound": "WALL-CLOCK CAP" in s.message, "message": s.message}
+        for k in ("cost", "cost_at_zero"):
+            if v[k] is None:
+                v[f"{k}_reason"] = f"not finite ({getattr(s, k)!r}): the prediction diverged or the solver failed"
+        solves.append(v)
+    late = not_flown_as_commanded(sc, ctrl, cmds, periods, SIXTH_CONTROL[formulation])
+    return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
+
+
 def main(args) -> int:
     periods = int(args.periods)
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
@@ -186,47 +245,16 @@ def main(args) -> int:
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (README)
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
-    ctrl = load_series(out / "bag")
-    sc = load_scenario(str(scenario))
-    S = sc.substeps_per_period
-    T = float(sc.kinematics.T)
-    free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
-    n_free = int(free.n_valid[0])
-    free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
-    np.savez(out / "uncontrolled.npz", **free_rows)
-    X_ref = reference_rows(load_scenario(REFERENCE[variant]), S)
-    Xc = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
-    Xu = states18(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"])
-    err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)
-    err_u = np.linalg.norm(W_X * (Xu - X_ref[np.arange(len(Xu)) % S]), axis=1)
-    cmds, status = commands_and_status(out / "bag")
-    boundaries = []
-    for p in range(periods + 1):
-        b = {"period": p, "t_s": p * T,
-             "error_controlled": finite(err_c[p * S]) if p * S < len(err_c) else None,
-             "error_uncontrolled": finite(err_u[p * S]) if p * S < len(err_u) else None}
-        if b["error_controlled"] is None:
-            b["error_controlled_reason"] = "not recorded (the controlled flight did not reach this boundary)"
-        if b["error_uncontrolled"] is None:
-            b["error_uncontrolled_reason"] = f"diverged: {free.status[0]}"
-        boundaries.append(b)
-    solves = []
-    for s in status:
-        v = {"period": s.period_index, "solve_time_s": s.solve_time_s, "solve_time_over_T": s.solve_time_s / T,
-             "iterations": s.iterations, "cost_at_zero": finite(s.cost_at_zero), "cost": finite(s.cost),
-             "success": s.success, "wall_cap_bound": "WALL-CLOCK CAP" in s.message, "message": s.message}
-        for k in ("cost", "cost_at_zero"):
-            if v[k] is None:
-                v[f"{k}_reason"] = f"not finite ({getattr(s, k)!r}): the prediction diverged or the solver failed"
-        solves.append(v)
-    late = not_flown_as_commanded(sc, ctrl, cmds, periods, SIXTH_CONTROL[mpc_params.get("formulation", "paper")])
-    ok, why = outcome(boundaries, solves, cmds, periods, run["sim_rc"], late)
+    flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"))
+    np.savez(out / "uncontrolled.npz", **flight.free_rows)
+    T, solves = flight.T, flight.solves
+    ok, why = outcome(flight.boundaries, solves, flight.cmds, periods, run["sim_rc"], flight.late)
     times = [v["solve_time_s"] for v in solves]
     summary = {
         "periods": periods, "variant": variant, "outcome": "stabilised" if ok else "not stabilised",
         "mode": mode,
         "real_time_factor": rtf if rtf > 0 else None,
-        "periods_flown_without_their_command": late,
+        "periods_flown_without_their_command": flight.late,
         "outcome_reasons": why, "wall_time_s": wall, "output": str(out), "flapping_period_s": T,
         "solver": mpc_params or "the node's defaults",
         "solve_time_median_s": finite(np.median(times)) if times else None,
@@ -234,15 +262,16 @@ def main(args) -> int:
         "solve_time_median_over_T": finite(np.median(times) / T) if times else None,
         "wall_cap_bound_periods": [v["period"] for v in solves if v["wall_cap_bound"]],
         "loadavg_at_end": _loadavg(),
-        "boundaries": boundaries,
+        "boundaries": flight.boundaries,
         "solves": solves,
-        "uncontrolled_status": free.status[0],
-        "error_uncontrolled_max": finite(np.nanmax(err_u)) if len(err_u) else None,
+        "uncontrolled_status": flight.free_status,
+        "error_uncontrolled_max": finite(np.nanmax(flight.err_u)) if len(flight.err_u) else None,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
     from .figures import figure_fig4
 
-    figs = figure_fig4(out, ctrl, err_c, free_rows, err_u, X_ref, cmds, S)
+    figs = figure_fig4(out, flight.ctrl, flight.err_c, flight.free_rows, flight.err_u, flight.X_ref, flight.cmds,
+                       flight.S)
     print_summary(summary)
     print(f"bag: {out / 'bag'}\nfigures: {', '.join(str(f) for f in figs)}\nsummary: {out / 'summary.json'}")
     if not ok:
