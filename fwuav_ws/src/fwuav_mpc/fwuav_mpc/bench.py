@@ -4,11 +4,11 @@
 not a test."""
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
+from fwuav_sim.benchmark import load_average
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 
@@ -42,7 +42,7 @@ def closed_loop(problem, options: SolverOptions, periods: int, initial: str | Sc
 
 
 def _load() -> str:
-    return " ".join(Path("/proc/loadavg").read_text().split()[:3]) if os.path.exists("/proc/loadavg") else "?"
+    return load_average() or "?"
 
 
 def mpc_section(args) -> dict:

@@ -334,10 +334,10 @@ def prepare_dir(out: Path, cfg: CampaignConfig, runs: int) -> set[int]:
 
 
 def _loadavg() -> list[float] | None:
-    try:
-        return [float(v) for v in Path("/proc/loadavg").read_text().split()[:3]]
-    except OSError:
-        return None
+    from fwuav_sim.benchmark import load_average
+
+    text = load_average()
+    return [float(v) for v in text.split()] if text else None
 
 
 def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint: str) -> int:

@@ -20,6 +20,7 @@ import numpy as np
 import yaml
 
 from fwuav_sim.bag import decoded
+from fwuav_sim.benchmark import load_average
 from fwuav_sim.ros.launch import NodeProcess, loopback_env
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
@@ -261,7 +262,7 @@ def main(args) -> int:
         "solve_time_max_s": finite(np.max(times)) if times else None,
         "solve_time_median_over_T": finite(np.median(times) / T) if times else None,
         "wall_cap_bound_periods": [v["period"] for v in solves if v["wall_cap_bound"]],
-        "loadavg_at_end": _loadavg(),
+        "loadavg_at_end": load_average(),
         "boundaries": flight.boundaries,
         "solves": solves,
         "uncontrolled_status": flight.free_status,
@@ -277,13 +278,6 @@ def main(args) -> int:
     if not ok:
         print(f"fwuav demo: NOT STABILISED: {'; '.join(why)}", file=sys.stderr)
     return 0 if ok else 1
-
-
-def _loadavg() -> str | None:
-    try:
-        return " ".join(Path("/proc/loadavg").read_text().split()[:3])
-    except OSError:
-        return None
 
 
 def print_summary(s: dict) -> None:

@@ -45,12 +45,14 @@ def machine() -> str:
             f"numba {numba.__version__} ({numba.get_num_threads()} threads)")
 
 
-def load_average() -> str:
+def load_average() -> str | None:
+    """The 1, 5 and 15 min load averages as /proc/loadavg prints them ("0.86 0.84 1.08"); None where
+    the system has none. The one reader of the load for every benchmark and summary."""
     try:
         with open("/proc/loadavg") as f:
             return " ".join(f.read().split()[:3])
     except OSError:
-        return "unknown"
+        return None
 
 
 def model_section(args) -> dict:
@@ -61,7 +63,7 @@ def model_section(args) -> dict:
     T = float(sc.kinematics.T)
     B = args.batch
     print(f"machine: {machine()}")
-    load_before = load_average()
+    load_before = load_average() or "unknown"
     print(f"load average before: {load_before}")
     print(f"flight model, paper variant, hover_abdomen orbit, 100 substeps per period (T = {T * 1e3:.1f} ms), "
           f"median of {args.repeats} through simulate() end to end")
@@ -76,7 +78,7 @@ def model_section(args) -> dict:
         res[n] = (ref, fast, fast_cpu)
         print(f"{n:<14d}{ref * 1e3:>17.2f}{fast * 1e3:>16.3f}{ref / fast:>11.0f}x{n * T / fast:>22.1f}x"
               f"{fast_cpu * 1e3:>20.3f}", flush=True)
-    print(f"load average after: {load_average()}")
+    print(f"load average after: {load_average() or 'unknown'}")
     return {
         "single_ms_per_period": res[1][1] * 1e3,
         f"batch{B}_ms_per_period": res[B][1] * 1e3,
@@ -86,6 +88,6 @@ def model_section(args) -> dict:
         "single_cpu_ms_per_period": res[1][2] * 1e3,
         f"batch{B}_cpu_ms_per_period": res[B][2] * 1e3,
         "repeats": args.repeats, "substeps_per_period": 100, "variant": "paper",
-        "machine": machine(), "load_average_before": load_before, "load_average_after": load_average(),
+        "machine": machine(), "load_average_before": load_before, "load_average_after": load_average() or "unknown",
         "date_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
