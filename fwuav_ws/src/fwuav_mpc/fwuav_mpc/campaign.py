@@ -26,6 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fwuav_sim.outputs import finite
+
 from .problem import REFERENCE, WEIGHTINGS
 
 CONTROLLERS = ("mpc", "open-loop")
@@ -395,10 +397,6 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
 
 # -- the summary (from the table alone) ---------------------------------------------------------------------
 
-def _finite_or_none(v):
-    return float(v) if v is not None and math.isfinite(v) else None
-
-
 def summarize(table, bound_from: int = 10) -> dict:
     """summary.json (README "Robustness campaign"): per scale the outcome fractions and the error per
     boundary (median, 10 % and 90 % quantiles over the runs still inside the envelope there), and
@@ -424,9 +422,9 @@ def summarize(table, bound_from: int = 10) -> dict:
         for k in range(periods + 1):
             v = Es[:, k][np.isfinite(Es[:, k])]
             band.append({"period": k, "runs": int(v.size),
-                         "median": _finite_or_none(np.median(v)) if v.size else None,
-                         "p10": _finite_or_none(np.quantile(v, 0.1)) if v.size else None,
-                         "p90": _finite_or_none(np.quantile(v, 0.9)) if v.size else None})
+                         "median": finite(np.median(v)) if v.size else None,
+                         "p10": finite(np.quantile(v, 0.1)) if v.size else None,
+                         "p90": finite(np.quantile(v, 0.9)) if v.size else None})
         per_scale.append({"scale": float(s), "runs": int(m.sum()),
                           **{f"fraction_{o}": float(np.mean(outcome[m] == o)) for o in OUTCOMES},
                           "error_by_period": band})
@@ -467,7 +465,7 @@ def strict_json(obj) -> str:
     """JSON with NaN/inf as null; refuses anything else non-standard."""
     def clean(o):
         if isinstance(o, float):
-            return o if math.isfinite(o) else None
+            return finite(o)
         if isinstance(o, dict):
             return {k: clean(v) for k, v in o.items()}
         if isinstance(o, (list, tuple)):

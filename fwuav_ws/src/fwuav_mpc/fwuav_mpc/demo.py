@@ -25,7 +25,7 @@ from fwuav_sim.ros.launch import NodeProcess, loopback_env
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
-from fwuav_sim.outputs import OutputError, check_dir
+from fwuav_sim.outputs import OutputError, check_dir, finite
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.scenario import load_scenario, resolve
@@ -108,11 +108,6 @@ def commands_and_status(bag: Path) -> tuple[list, list]:
     cmds = [msg for _, msg in decoded(bag, {topic("command")})]
     status = [msg for _, msg in decoded(bag, {topic("controller_status")})]
     return cmds, status
-
-
-def finite(x) -> float | None:
-    """x as a float, or None if it is not finite (summary.json is strict JSON: no Infinity/NaN)."""
-    return float(x) if x is not None and np.isfinite(x) else None
 
 
 def not_flown_as_commanded(sc, ctrl: dict, cmds: list, periods: int, sixth: str) -> list[int]:

@@ -1,9 +1,16 @@
 """Checks of output paths before any work (stdlib only): a command that will write a file or fill a
-folder finds out first whether it can, and says so in one line naming the path."""
+folder finds out first whether it can, and says so in one line naming the path. And ``finite``, for
+the strict JSON the commands write (no Infinity/NaN)."""
 from __future__ import annotations
 
+import math
 import tempfile
 from pathlib import Path
+
+
+def finite(x) -> float | None:
+    """x as a float, or None if it is None or not finite (strict JSON has no Infinity/NaN)."""
+    return float(x) if x is not None and math.isfinite(x) else None
 
 
 class OutputError(ValueError):
