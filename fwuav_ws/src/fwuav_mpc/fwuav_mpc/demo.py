@@ -32,7 +32,7 @@ from fwuav_sim.scenario import load_scenario, resolve
 from fwuav_sim.topics import topic
 
 from .problem import FORMULATIONS, REFERENCE, W_X
-from .tracking import reference_rows, states18
+from .tracking import reference_rows
 
 #: The plant's sixth control for each MPC formulation (docs/model.md §8): the simulator flies what the MPC predicts.
 SIXTH_CONTROL = {name: sixth for name, (sixth, _, _) in FORMULATIONS.items()}
@@ -110,12 +110,12 @@ def commands_and_status(bag: Path) -> tuple[list, list]:
     return cmds, status
 
 
-def not_flown_as_commanded(sc, ctrl: dict, cmds: list, periods: int, sixth: str) -> list[int]:
-    """The periods whose recorded flight is not the flight of their command: the command came too
-    late (free-running) and the simulator flew Delta = 0. Each recorded period is flown again
-    offline from its recorded boundary state with its recorded command (docs/model.md §8.3)."""
+def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: str) -> list[int]:
+    """The periods whose recorded flight (18-vectors X (N, 18), one per substep) is not the flight of
+    their command: the command came too late (free-running) and the simulator flew Delta = 0. Each
+    recorded period is flown again offline from its recorded boundary state with its recorded
+    command (docs/model.md §8.3)."""
     S, T = sc.substeps_per_period, float(sc.kinematics.T)
-    X = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
     by_period = {c.period_index: np.asarray(c.delta, dtype=float).reshape(6, -1) for c in cmds}
     late = []
     for p in range(periods):
@@ -185,8 +185,8 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     n_free = int(free.n_valid[0])
     free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
     X_ref = reference_rows(load_scenario(REFERENCE[variant]), S)
-    Xc = states18(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"])
-    Xu = states18(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"])
+    Xc = BodyState(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"]).to_vector()
+    Xu = BodyState(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"]).to_vector()
     err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)
     err_u = np.linalg.norm(W_X * (Xu - X_ref[np.arange(len(Xu)) % S]), axis=1)
     cmds, status = commands_and_status(out / "bag")
@@ -209,7 +209,7 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
             if v[k] is None:
                 v[f"{k}_reason"] = f"not finite ({getattr(s, k)!r}): the prediction diverged or the solver failed"
         solves.append(v)
-    late = not_flown_as_commanded(sc, ctrl, cmds, periods, SIXTH_CONTROL[formulation])
+    late = not_flown_as_commanded(sc, Xc, cmds, periods, SIXTH_CONTROL[formulation])
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 

@@ -32,7 +32,7 @@ from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 from .mpc import MpcSolver, SolverOptions
 from .problem import first_period_knots, problem_from, shifted
 from .schedule import AnswerSchedule
-from .tracking import reference_rows, states18, tracking_error
+from .tracking import reference_rows, tracking_error
 
 PARAMS = [
     Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
@@ -103,7 +103,7 @@ class MpcNode(Node):
         if S not in self.X_ref:
             self.X_ref[S] = reference_rows(self.orbit, S)
         s = ros_io.body_state_from_message(msg)
-        e = tracking_error(states18(s.x, s.R, s.x_dot, s.Omega), np.array([msg.substep_index]), self.X_ref[S])
+        e = tracking_error(s.to_vector(), np.array([msg.substep_index]), self.X_ref[S])
         self.pub_error.publish(ros_io.tracking_error_message(msg, e.position_m[0], e.attitude_rad[0], e.velocity_mps[0],
                                                              e.angular_velocity_radps[0], e.weighted[0]))
 

@@ -15,15 +15,10 @@ from fwuav_sim.scenario import Scenario
 from .problem import W_X
 
 
-def states18(x, R, x_dot, Omega) -> np.ndarray:
-    """The 18-vectors of docs/model.md §1 (x, R column-major, x_dot, Omega), (N, 18)."""
-    return np.concatenate([x, np.swapaxes(R, -1, -2).reshape(-1, 9), x_dot, Omega], 1)
-
-
 def reference_rows(orbit: Scenario, substeps_per_period: int) -> np.ndarray:
     """The hover orbit as 18-vectors at every substep of one period, (S, 18); row k = t mod T."""
     tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, substeps_per_period)
-    return states18(tr.x[0], tr.R[0], tr.x_dot[0], tr.Omega[0])[:substeps_per_period]
+    return tr.rows_of(0).to_vector()[:substeps_per_period]
 
 
 def rotation_vector(R: np.ndarray, R_d: np.ndarray) -> np.ndarray:
