@@ -133,7 +133,10 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
 
 
 def _start(argv: list[str], log: Path) -> subprocess.Popen:
-    return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT, start_new_session=True)
+    """The command in its own process group, with SIGINT at its default as under a terminal (a test run
+    started in the background, e.g. ``./fwuav test &``, would otherwise pass SIG_IGN on to it)."""
+    return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
 def _stop(proc: subprocess.Popen) -> None:

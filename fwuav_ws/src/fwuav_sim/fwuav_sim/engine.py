@@ -59,6 +59,54 @@ def _rss_bytes() -> int:
     return int(psutil.Process().memory_info().rss)
 
 
+#: How often [s] a waiting ``map_unordered`` looks for finished items and for a Ctrl-C.
+POLL_S = 0.05
+
+
+class DeferredSigint:
+    """``with DeferredSigint() as sigint: ... sigint.check()``: while the block runs, SIGINT in the
+    main thread only sets ``hit``; ``check()`` raises KeyboardInterrupt then, at a place of our
+    choosing.
+
+    Why: a KeyboardInterrupt raised inside distributed's ``sync()`` (every blocking Client call)
+    before its coroutine has started makes its cancel callback fail with a NameError, which tornado
+    logs as a traceback on the user's terminal (distributed 2026.11.0, ``utils.sync.cancel``). Outside
+    the main thread, or when SIGINT is not Python's default handler (ignored, or the caller's own),
+    nothing is changed.
+    """
+
+    def __init__(self) -> None:
+        self.hit = False
+        self._old = None
+
+    def _handle(self, signum, frame) -> None:
+        self.hit = True
+
+    def __enter__(self) -> "DeferredSigint":
+        if (threading.current_thread() is threading.main_thread()
+                and signal.getsignal(signal.SIGINT) is signal.default_int_handler):
+            self._old = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+            self._old = None
+
+    def check(self) -> None:
+        """KeyboardInterrupt if SIGINT arrived since the block began."""
+        if self.hit:
+            raise KeyboardInterrupt
+
+
+def _blocking(call: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
+    """``call(*args, **kwargs)``, a blocking Client call, with a Ctrl-C meanwhile raised after it returns."""
+    with DeferredSigint() as sigint:
+        result = call(*args, **kwargs)
+    sigint.check()
+    return result
+
+
 class Engine:
     """``with Engine(workers=2) as eng: for done in eng.map_unordered(fn, items): ...``
 
@@ -107,32 +155,34 @@ class Engine:
             finally:
                 if main:
                     signal.signal(signal.SIGINT, old)
-            self.client = Client(self.cluster)
+            self.client = _blocking(Client, self.cluster)
             return
         try:
-            self.client = Client(self.scheduler, timeout=self.connect_timeout_s)
+            self.client = _blocking(Client, self.scheduler, timeout=self.connect_timeout_s)
         except (OSError, TimeoutError) as exc:
             raise EngineError(f"--scheduler {self.scheduler}: cannot reach a Dask scheduler there ({exc})") from None
         try:
-            self.client.wait_for_workers(1, timeout=self.connect_timeout_s)
+            _blocking(self.client.wait_for_workers, 1, timeout=self.connect_timeout_s)
         except (OSError, TimeoutError):
             self.close()
             raise EngineError(f"--scheduler {self.scheduler}: no worker connected within "
                               f"{self.connect_timeout_s:g} s (start some with `dask worker {self.scheduler}`)") from None
 
     def close(self) -> None:
-        for thing in (self.client, self.cluster):
-            if thing is not None:
-                try:
-                    thing.close()
-                except Exception:  # noqa: BLE001 - closing after Ctrl-C or a lost scheduler
-                    pass
+        """Close the client and the embedded cluster; a Ctrl-C meanwhile does not stop the closing."""
+        with DeferredSigint():
+            for thing in (self.client, self.cluster):
+                if thing is not None:
+                    try:
+                        thing.close()
+                    except Exception:  # noqa: BLE001 - closing after Ctrl-C or a lost scheduler
+                        pass
         self.client = self.cluster = None
 
     # -- what runs where --------------------------------------------------------------------------
     @property
     def n_workers(self) -> int:
-        return len(self.client.scheduler_info(n_workers=-1)["workers"]) if self.client else 0
+        return len(_blocking(self.client.scheduler_info, n_workers=-1)["workers"]) if self.client else 0
 
     def describe(self) -> str:
         if self.scheduler is None:
@@ -142,7 +192,7 @@ class Engine:
 
     def worker_memory_mb(self) -> dict[str, float]:
         """Resident memory [MB] of each worker process now (psutil, on the worker)."""
-        return {addr: rss / 1e6 for addr, rss in self.client.run(_rss_bytes).items()}
+        return {addr: rss / 1e6 for addr, rss in _blocking(self.client.run, _rss_bytes).items()}
 
     # -- the work -----------------------------------------------------------------------------------
     def submit(self, fn: Callable[..., Any], *args: Any):
@@ -153,31 +203,40 @@ class Engine:
         """Submit ``fn(item)`` for every item; yield a Done per item as it finishes (any order).
 
         A function that raises yields Done with ``error`` set (the others go on). Leaving the loop
-        early (break, an exception, Ctrl-C) cancels whatever has not finished.
+        early (break, an exception, Ctrl-C) cancels whatever has not finished. Ctrl-C (SIGINT in
+        the main thread) surfaces as KeyboardInterrupt from this iterator, between Dask calls
+        (see ``DeferredSigint``), within ``POLL_S`` of the signal.
         """
         from distributed import as_completed
 
-        futures, token = {}, uuid.uuid4().hex[:8]
-        for i, item in enumerate(items):
-            fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
-            futures[fut.key] = (i, item, fut)
-        pending = set(futures)
-        try:
-            for fut in as_completed([f for _, _, f in futures.values()]):
-                i, item, _ = futures[fut.key]
-                pending.discard(fut.key)
-                try:
-                    result, error = fut.result(), None
-                except Exception as exc:  # noqa: BLE001 - the function's failure is data here
-                    result, error = None, _task_error(exc)
-                fut.release()
-                yield Done(i, item, result, error)
-        finally:
-            if pending and self.client is not None:
-                try:
-                    self.client.cancel([futures[k][2] for k in pending])
-                except Exception:  # noqa: BLE001 - the scheduler may already be gone
-                    pass
+        with DeferredSigint() as sigint:
+            futures, token = {}, uuid.uuid4().hex[:8]
+            for i, item in enumerate(items):
+                fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
+                futures[fut.key] = (i, item, fut)
+            pending = set(futures)
+            finished = as_completed([f for _, _, f in futures.values()])
+            try:
+                while not finished.is_empty():
+                    sigint.check()
+                    if not finished.has_ready():
+                        time.sleep(POLL_S)
+                        continue
+                    fut = next(finished)
+                    i, item, _ = futures[fut.key]
+                    pending.discard(fut.key)
+                    try:
+                        result, error = fut.result(), None
+                    except Exception as exc:  # noqa: BLE001 - the function's failure is data here
+                        result, error = None, _task_error(exc)
+                    fut.release()
+                    yield Done(i, item, result, error)
+            finally:
+                if pending and self.client is not None:
+                    try:
+                        self.client.cancel([futures[k][2] for k in pending])
+                    except Exception:  # noqa: BLE001 - the scheduler may already be gone
+                        pass
 
 
 class Progress:

@@ -64,11 +64,16 @@ def main(args: argparse.Namespace) -> int:
             engine.close()
         print(f"fwuav campaign: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # while the cluster started: no run was flown
+        if engine is not None:
+            engine.close()
+        print("\nfwuav campaign: interrupted while starting; no run was flown", file=sys.stderr)
+        return 130
     resume = " ".join(shlex.quote(a) for a in sys.argv[2:]) if sys.argv[1:2] == ["campaign"] else None
     hint = f"./fwuav campaign {resume}" if resume else f"the same command with -o {out}"
     try:
         return run_campaign(cfg, args.runs, out, engine, hint)
-    except KeyboardInterrupt:  # during start-up or tear-down
+    except KeyboardInterrupt:  # before the first run or after the last (run_campaign handles those between)
         print(f"\nfwuav campaign: interrupted; finished runs are kept in {out}. Resume with:\n  {hint}",
               file=sys.stderr)
         return 130

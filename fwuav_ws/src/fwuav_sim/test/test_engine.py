@@ -1,0 +1,85 @@
+"""The Dask engine (fwuav_sim/engine.py) on an embedded one-worker LocalCluster: results, failures as
+data, and Ctrl-C in the main thread surfacing as KeyboardInterrupt from map_unordered with nothing
+logged and the engine still usable."""
+from __future__ import annotations
+
+import os
+import signal
+
+import pytest
+
+from fwuav_sim.engine import DeferredSigint, Engine
+
+#: How long an interrupted item keeps its worker busy after sending the signal [s].
+HANG_S = 1.0
+
+
+@pytest.fixture(scope="module")
+def engine():
+    with Engine(workers=1) as eng:
+        yield eng
+
+
+def _negate(x: int) -> int:
+    if x == 3:
+        raise ValueError("three refused")
+    return -x
+
+
+def test_every_item_once_and_failures_are_data(engine):
+    done = sorted(engine.map_unordered(_negate, [1, 2, 3, 4]), key=lambda d: d.index)
+    assert [(d.index, d.item, d.result) for d in done] == [(0, 1, -1), (1, 2, -2), (2, 3, None), (3, 4, -4)]
+    assert [d.error for d in done] == [None, None, "ValueError: three refused", None]
+
+
+@pytest.mark.parametrize("delay_s", [0.0, 0.001, 0.01, 0.1])
+def test_ctrl_c_surfaces_from_map_unordered_and_nothing_is_logged(engine, delay_s, capfd):
+    main_pid = os.getpid()
+
+    def interrupt_then_hang(item):  # runs on the worker: a Ctrl-C to this process while it waits
+        import os
+        import signal
+        import time
+
+        time.sleep(delay_s)
+        os.kill(main_pid, signal.SIGINT)
+        time.sleep(HANG_S)
+        return item
+
+    capfd.readouterr()
+    with pytest.raises(KeyboardInterrupt):
+        for _ in engine.map_unordered(interrupt_then_hang, ["only"]):
+            pass
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # restored
+    # the engine goes on (the interrupted item is cancelled; its worker is free after HANG_S)
+    assert [d.result for d in engine.map_unordered(_negate, [5])] == [-5]
+    err = capfd.readouterr().err
+    assert "Traceback" not in err and "Error" not in err, err
+
+
+def test_ctrl_c_while_the_caller_handles_an_item_is_raised_at_the_next_item(engine):
+    reached = []
+    with pytest.raises(KeyboardInterrupt):
+        for _ in engine.map_unordered(_negate, [1, 2]):
+            os.kill(os.getpid(), signal.SIGINT)  # as a Ctrl-C while the campaign writes a part
+            reached.append(engine.n_workers)  # a blocking Client call meanwhile is not interrupted
+    assert reached == [1]
+
+
+def test_deferred_sigint_raises_at_check_only():
+    with DeferredSigint() as sigint:
+        os.kill(os.getpid(), signal.SIGINT)  # handled at once, in this (the main) thread
+        assert sigint.hit
+        with pytest.raises(KeyboardInterrupt):
+            sigint.check()
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_deferred_sigint_leaves_an_ignored_sigint_alone():
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        with DeferredSigint() as sigint:
+            assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        assert not sigint.hit
+    finally:
+        signal.signal(signal.SIGINT, old)
