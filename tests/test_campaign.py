@@ -17,6 +17,7 @@ import time
 from pathlib import Path
 
 import pytest
+from processes import start_in_own_group, stop_group
 
 ROOT = Path(__file__).resolve().parent.parent
 FWUAV = str(ROOT / "fwuav")
@@ -132,26 +133,9 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
     assert got == want
 
 
-def _start(argv: list[str], log: Path) -> subprocess.Popen:
-    """The command in its own process group, with SIGINT at its default as under a terminal (a test run
-    started in the background, e.g. ``./fwuav test &``, would otherwise pass SIG_IGN on to it)."""
-    return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT, start_new_session=True,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
-
-
-def _stop(proc: subprocess.Popen) -> None:
-    if proc.poll() is None:
-        os.killpg(proc.pid, signal.SIGTERM)
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
-
-
 def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_path):
     sched_file = tmp_path / "scheduler.json"
-    scheduler = _start([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
+    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
                         "--no-dashboard", "--scheduler-file", str(sched_file)], tmp_path / "scheduler.log")
     workers = None
     try:
@@ -162,7 +146,7 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         time.sleep(0.2)
         address = json.loads(sched_file.read_text())["address"]
         assert address.startswith("tcp://127.0.0.1:")
-        workers = _start([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(sched_file),
+        workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(sched_file),
                           "--nworkers", "2", "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
                          tmp_path / "workers.log")
         out = tmp_path / "sched"
@@ -172,14 +156,14 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         assert comparable(out / "runs.parquet") == comparable(reference / "runs.parquet")
     finally:
         if workers is not None:
-            _stop(workers)
-        _stop(scheduler)
+            stop_group(workers)
+        stop_group(scheduler)
 
 
 def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
     out = tmp_path / "killed"
     log = tmp_path / "killed.log"
-    proc = _start([FWUAV, "campaign", *OPEN, "--workers", "2", "-o", str(out)], log)
+    proc = start_in_own_group([FWUAV, "campaign", *OPEN, "--workers", "2", "-o", str(out)], log)
     try:
         end = time.monotonic() + 240
         while time.monotonic() < end and proc.poll() is None and len(list((out / "parts").glob("run-*.parquet"))) < 2:
@@ -187,7 +171,7 @@ def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
         os.killpg(proc.pid, signal.SIGKILL)  # the campaign and its local cluster, no clean-up
         proc.wait()
     finally:
-        _stop(proc)
+        stop_group(proc)
     kept = len(list((out / "parts").glob("run-*.parquet")))
     assert 2 <= kept < 12, f"kill not mid-way ({kept} runs done):\n{log.read_text()}"
     assert not (out / "runs.parquet").exists()
@@ -202,7 +186,7 @@ def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
 def test_ctrl_c_stops_and_says_how_to_resume(tmp_path):
     out = tmp_path / "interrupted"
     log = tmp_path / "int.log"
-    proc = _start([FWUAV, "campaign", "--controller", "open-loop", "--runs", "40", "--periods", "5", "--workers", "2",
+    proc = start_in_own_group([FWUAV, "campaign", "--controller", "open-loop", "--runs", "40", "--periods", "5", "--workers", "2",
                    "-o", str(out)], log)
     try:
         end = time.monotonic() + 240
@@ -212,7 +196,7 @@ def test_ctrl_c_stops_and_says_how_to_resume(tmp_path):
         os.killpg(proc.pid, signal.SIGINT)  # the whole process group, as a terminal's Ctrl-C
         rc = proc.wait(timeout=60)
     finally:
-        _stop(proc)
+        stop_group(proc)
     text = log.read_text()
     assert rc == 130, text
     assert "interrupted" in text and "Resume with:" in text and f"-o {out}" in text, text

@@ -1,6 +1,7 @@
 """Start fwuav nodes and test helpers as separate processes, with output captured to files."""
 from __future__ import annotations
 
+import os
 import re
 import signal
 import subprocess
@@ -62,3 +63,22 @@ class Proc:
         if self.popen.poll() is None:
             self.popen.kill()
             self.popen.wait()
+
+
+def start_in_own_group(argv: list[str], log: Path) -> subprocess.Popen:
+    """``argv`` in its own process group (``os.killpg(proc.pid, SIGINT)`` is then a terminal's Ctrl-C),
+    stdout and stderr to ``log``, SIGINT at its default as under a terminal (a test run started in the
+    background, e.g. ``./fwuav test &``, would otherwise pass SIG_IGN on to it)."""
+    return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+
+
+def stop_group(proc: subprocess.Popen) -> None:
+    """SIGTERM to the process group of ``start_in_own_group``, SIGKILL if it is still there after 20 s."""
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()

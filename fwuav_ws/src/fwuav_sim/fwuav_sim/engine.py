@@ -107,6 +107,24 @@ def _blocking(call: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
     return result
 
 
+def first_done(futures: set) -> tuple[set, set]:
+    """(done, not done) once one of the futures (Dask's or concurrent.futures') has finished;
+    waits by polling ``done()`` every ``POLL_S``, so a Ctrl-C meanwhile is raised here, not inside Dask."""
+    with DeferredSigint() as sigint:
+        while not any(f.done() for f in futures):
+            sigint.check()
+            time.sleep(POLL_S)
+    sigint.check()
+    done = {f for f in futures if f.done()}
+    return done, set(futures) - done
+
+
+def result_of(future: Any) -> Any:
+    """``future.result()`` (Dask's or concurrent.futures'), waiting as ``first_done`` does."""
+    first_done({future})
+    return _blocking(future.result)
+
+
 class Engine:
     """``with Engine(workers=2) as eng: for done in eng.map_unordered(fn, items): ...``
 

@@ -2,7 +2,6 @@
 scenario file that ./fwuav simulate, the simulator and the MPC read directly."""
 from __future__ import annotations
 
-import concurrent.futures
 import os
 import sys
 import time
@@ -14,6 +13,7 @@ import yaml
 
 from fwuav_sim.studies.hover import (NEARLY_FEASIBLE, Abandonment, HoverProblem, StartResult, feasibility_statement, random_starts,
                                      solve_start, unpack, vector_from)
+from fwuav_sim.engine import first_done, result_of
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.scenario import ScenarioError, load_scenario
 
@@ -109,17 +109,6 @@ def engine(workers: int | None = None, scheduler: str | None = None):
     return eng
 
 
-def _first_done(pending: set) -> tuple[set, set]:
-    """(done, not done) once one of the futures has finished: Dask's or concurrent.futures' alike."""
-    if all(isinstance(f, concurrent.futures.Future) for f in pending):
-        done, rest = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
-    else:
-        from distributed import wait
-
-        done, rest = wait(list(pending), return_when="FIRST_COMPLETED")
-    return set(done), set(rest)
-
-
 def _close(pool) -> None:
     (pool.close if hasattr(pool, "close") else pool.shutdown)()
 
@@ -149,9 +138,9 @@ def multistart(problem: HoverProblem, starts: np.ndarray, workers: int, budget: 
                 nxt += 1
             if not pending:
                 break
-            done, pending = _first_done(pending)
+            done, pending = first_done(pending)
             for f in done:
-                r = f.result()
+                r = result_of(f)
                 results.append(r)
                 print(f"  start {r.start_index}: J {r.J:.6f}, violation {r.violation:.1e}, {r.iterations} iterations, "
                       f"{r.wall_s:.0f} s, {r.message}; {_verdict(r)}", file=sys.stderr, flush=True)
@@ -188,7 +177,7 @@ def polish_best(problem: HoverProblem, results: list, budget: SearchBudget, work
         futures = [pool.submit(_run_start, problem, r.v, r.start_index, budget.polish_iterations, None) for r in near]
         out = []
         for r, f in zip(near, futures):
-            p = f.result()
+            p = result_of(f)
             p.message = f"polished: {p.message}"
             print(f"  polish of start {r.start_index}: J {r.J:.6f} -> {p.J:.6f}, violation {p.violation:.1e}, "
                   f"{p.iterations} iterations, {p.wall_s:.0f} s; {_verdict(p)}", file=sys.stderr, flush=True)
@@ -238,6 +227,7 @@ def main(args) -> int:
         else:
             if args.starts < 1 or args.workers < 1:
                 raise ParameterError("starts, workers: must be >= 1")
+            starts = None  # drawn and screened by _search
             record = {"starts": args.starts, "seed": args.seed, "workers": args.workers, "screened": args.screen,
                       "max_iterations": budget.max_iterations, "polished_best": budget.polish_top,
                       "polish_iterations": budget.polish_iterations,
@@ -259,25 +249,43 @@ def main(args) -> int:
              + f", polish of the best {budget.polish_top} nearly feasible (violation < {NEARLY_FEASIBLE:g}) "
              f"<= {budget.polish_iterations} iterations; safety net {budget.time_limit_s:.0f} s"), flush=True)
     print(feasibility_statement(), flush=True)
-    if args.polish:
-        outcome = SearchOutcome([solve_start(problem, starts[0], 0, max_iterations=args.max_iterations)], [],
-                                False, 0, 0.0, 0.0)
-    else:
-        starts = random_starts(problem, args.starts, args.seed, screen=args.screen)
-        print(f"  screened {max(args.screen, args.starts)} candidates in {time.perf_counter() - t0:.0f} s",
-              file=sys.stderr, flush=True)
-        scheduler = getattr(args, "scheduler", None)
-        try:
-            pool = engine(None if scheduler else args.workers, scheduler)
-        except Exception as exc:  # EngineError: an unreachable scheduler, refused before any start
-            print(f"fwuav hover: {exc}", file=sys.stderr)
-            return 2
-        try:
-            print(f"  engine: {pool.describe()}", file=sys.stderr, flush=True)
-            outcome = multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool,
-                                 t0=t0)
-        finally:
-            pool.close()
+    try:
+        outcome = _search(problem, starts, budget, args, t0)
+    except KeyboardInterrupt:
+        print(f"\nfwuav hover: interrupted after {time.perf_counter() - t0:.0f} s; no orbit written (the starts "
+              f"that finished are listed above)", file=sys.stderr)
+        return 130
+    if outcome is None:
+        return 2
+    return _report(problem, outcome, budget, args, record, out, t0)
+
+
+def _search(problem: HoverProblem, given: np.ndarray | None, budget: SearchBudget, args,
+            t0: float) -> SearchOutcome | None:
+    """The polish of the ``given`` start (shape (1, n)), or else the multistart on the engine; None if the
+    engine cannot start."""
+    if given is not None:
+        return SearchOutcome([solve_start(problem, given[0], 0, max_iterations=args.max_iterations)], [],
+                             False, 0, 0.0, 0.0)
+    starts = random_starts(problem, args.starts, args.seed, screen=args.screen)
+    print(f"  screened {max(args.screen, args.starts)} candidates in {time.perf_counter() - t0:.0f} s",
+          file=sys.stderr, flush=True)
+    scheduler = getattr(args, "scheduler", None)
+    try:
+        pool = engine(None if scheduler else args.workers, scheduler)
+    except Exception as exc:  # EngineError: an unreachable scheduler, refused before any start
+        print(f"fwuav hover: {exc}", file=sys.stderr)
+        return None
+    try:
+        print(f"  engine: {pool.describe()}", file=sys.stderr, flush=True)
+        return multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool, t0=t0)
+    finally:
+        pool.close()
+
+
+def _report(problem: HoverProblem, outcome: SearchOutcome, budget: SearchBudget, args, record: dict, out: Path,
+            t0: float) -> int:
+    """Print the outcome; write the best genuine orbit to ``out`` (exit 0), or say none was found (exit 1)."""
     results = outcome.all
     feasible = outcome.genuine
     wall = time.perf_counter() - t0
