@@ -3,6 +3,7 @@ lists, the summary it prints, strict JSON, an honest exit code; bad arguments re
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 from pathlib import Path
 
@@ -164,6 +165,10 @@ def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_ti
     np.testing.assert_allclose(flown, lockstep, rtol=0, atol=1e-9)
     sim_log = (out / "logs" / "sim.log").read_text()
     assert "no command at its start" not in sim_log and "refused" not in sim_log and "(0.02x real time)" in sim_log
+    # the MPC node found boundary 1 where it predicted it (period 0 flown with its command)
+    gap = re.search(r"mpc: boundary 1 is (\S+) \(weighted\) from its prediction$", (out / "logs" / "mpc.log").read_text(),
+                    re.M)
+    assert gap and float(gap.group(1)) < 1e-9, (out / "logs" / "mpc.log").read_text()
 
 
 def test_free_running_loop_too_fast_for_the_solver_says_so(tmp_path, ros_env):

@@ -70,3 +70,27 @@ def test_recorded_flight_is_the_offline_flight_with_the_command(closed_loop):
                                                                                  {"/fwuav/body_state"})])
     assert x.shape == (S + 1, 3)
     np.testing.assert_allclose(x, ref["x"], rtol=0, atol=1e-9)
+
+
+def test_ahead_a_boundary_off_its_prediction_is_reported(tmp_path, ros_env):
+    """One period ahead, the node predicts boundary 1 from boundary 0 and its command for period 0; a
+    plant that did not fly that command (a late command, in a free-running loop) is named."""
+    from pathlib import Path
+
+    helpers = Path(__file__).resolve().parent / "helpers"
+    mpc = Proc.node("mpc_ahead", "fwuav_mpc.mpc_node", {"periods": 2, "ahead": True, "max_iterations": 2,
+                                                        "max_jacobians": 1, "extra_starts": 0}, ros_env, tmp_path)
+    plant = None
+    try:
+        mpc.wait_for("mpc ready")
+        plant = Proc.helper("plant", helpers / "stand_in_plant.py", [], ros_env, tmp_path)
+        plant.wait_for("boundary 1 sent", timeout=120)
+        line = mpc.wait_for(r"mpc: boundary 1 is .*", timeout=30)
+        assert plant.wait(timeout=30) == 0, plant.output()
+    finally:
+        for p in (plant, mpc):
+            if p:
+                p.interrupt()
+    assert "period 0: J" in mpc.output() and "period 1: J" in mpc.output()
+    gap = float(re.match(r"mpc: boundary 1 is (\S+) \(weighted\)", line).group(1))
+    assert gap > 1e-3 and "period 0 was not flown with the command sent for it" in line, line

@@ -12,7 +12,9 @@ With ``ahead`` it answers period 0 from its boundary state (the simulator waits 
 sim_node ``wait_first_command``) and every later period one period early, from the next boundary
 predicted with the command sent (schedule.AnswerSchedule decides what is solved from which state),
 so a free-running simulator gets each command before its period starts as long as a solve takes
-less than T / real_time_factor.
+less than T / real_time_factor. Every measured boundary after the first is compared with its
+prediction (``mpc: boundary P is ... from its prediction``; beyond PREDICTION_TOL the line says that
+the period before it was not flown with its command).
 """
 from __future__ import annotations
 
@@ -31,7 +33,7 @@ from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 
 from .mpc import MpcSolver, SolverOptions
 from .problem import first_period_knots, problem_from, shifted
-from .schedule import AnswerSchedule
+from .schedule import PREDICTION_TOL, AnswerSchedule
 from .tracking import reference_rows, tracking_error
 
 PARAMS = [
@@ -95,7 +97,13 @@ class MpcNode(Node):
     def _on_state(self, msg) -> None:
         self.publish_tracking_error(msg)
         if msg.substep_index == 0:
-            self.schedule.on_boundary(msg.period_index, msg.time_s, ros_io.body_state_from_message(msg))
+            gap = self.schedule.on_boundary(msg.period_index, msg.time_s, ros_io.body_state_from_message(msg))
+            if gap is not None:
+                p = msg.period_index
+                print(f"mpc: boundary {p} is {gap:.3g} (weighted) from its prediction"
+                      + (f": period {p - 1} was not flown with the command sent for it (it came late: a solve took "
+                         f"longer than T / real-time factor) or the simulator's model differs from the MPC's"
+                         if gap > PREDICTION_TOL else ""), flush=True)
 
     def publish_tracking_error(self, msg) -> None:
         """The error of this body state against the reference orbit (tracking.tracking_error)."""

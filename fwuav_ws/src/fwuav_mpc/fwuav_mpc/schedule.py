@@ -6,6 +6,12 @@ waits for that command), and the boundary of period p is answered for period p +
 predicted by flying, from the measured state, the command sent for p, or Delta = 0 if none was
 sent (the simulator flies Delta = 0 then). Only the newest boundary matters ahead: older ones still
 queued are dropped, since their periods have begun.
+
+Ahead, every measured boundary after the first is compared with its prediction from the boundary
+before it and the command sent for that period (``on_boundary`` returns the weighted distance
+||W_x o (X_measured - X_predicted)||, the problem's W_x): with the simulator's model and substeps
+it is round-off when the period was flown with its command, and larger when the command came late
+or the plant differs from the prediction model.
 """
 from __future__ import annotations
 
@@ -18,6 +24,10 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 
 from .problem import MpcProblem, predict_boundary
+
+#: A measured boundary farther than this from its prediction (weighted, as the MPC cost) was not flown
+#: as predicted: its period's command came late, or the simulator's model differs from the MPC's.
+PREDICTION_TOL = 1e-6
 
 
 class Job(NamedTuple):
@@ -37,17 +47,26 @@ class AnswerSchedule:
         self.problem, self.periods, self.ahead = problem, periods, ahead
         self.commands: dict[int, np.ndarray] = {}  # period -> knots (6, N_s + 1) sent
         self.pending: list[tuple[int, float, BodyState]] = []
+        self.previous: tuple[int, float, BodyState] | None = None  # the last measured boundary
 
     def wanted(self, period: int) -> bool:
         """Not answered yet and within ``periods`` (0: every period)."""
         return period not in self.commands and (self.periods == 0 or period < self.periods)
 
-    def on_boundary(self, period: int, t0_s: float, state: BodyState) -> None:
+    def on_boundary(self, period: int, t0_s: float, state: BodyState) -> float | None:
+        """Take the boundary state of ``period``; ahead, return its weighted distance to the state
+        predicted from the previous boundary with the command sent for its period (Delta = 0 if none),
+        None in lock-step, for the first boundary, or if the prediction left the envelope."""
+        predicted = self._prediction(period) if self.ahead else None
+        self.previous = (period, t0_s, state)
         if self.ahead:
             if self.wanted(period) or self.wanted(period + 1):
                 self.pending = [(period, t0_s, state)]  # older boundaries' periods have begun
         elif self.wanted(period):
             self.pending.append((period, t0_s, state))
+        if predicted is None:
+            return None
+        return float(np.linalg.norm(self.problem.W_x * (state.to_vector() - predicted.to_vector())))
 
     def sent(self, period: int, knots: np.ndarray) -> None:
         self.commands[period] = np.asarray(knots, dtype=float)
@@ -60,11 +79,25 @@ class AnswerSchedule:
             if self.ahead and self.wanted(period + 1):
                 yield self._ahead(period, t0_s, state)
 
+    def _flown(self, period: int) -> np.ndarray:
+        """The knots the simulator flies in ``period``: the command sent for it, else Delta = 0."""
+        return self.commands.get(period, np.zeros((N_DELTA, self.problem.n_s + 1)))
+
     def _ahead(self, period: int, t0_s: float, state: BodyState) -> Job:
         """Period + 1 from its boundary predicted with the command of ``period`` (Delta = 0 if none)."""
-        knots = self.commands.get(period, np.zeros((N_DELTA, self.problem.n_s + 1)))
         nxt = period + 1
         try:
-            return Job(nxt, t0_s + self.problem.T_s, predict_boundary(self.problem, state, t0_s, knots))
+            return Job(nxt, t0_s + self.problem.T_s, predict_boundary(self.problem, state, t0_s, self._flown(period)))
         except ParameterError as exc:
             return Job(nxt, t0_s + self.problem.T_s, None, str(exc))
+
+    def _prediction(self, period: int) -> BodyState | None:
+        """The boundary of ``period`` predicted (one rollout, as ``_ahead``) from the previous measured
+        boundary if it is that of ``period - 1``, else None."""
+        if self.previous is None or self.previous[0] != period - 1:
+            return None
+        prev, t0_s, state = self.previous
+        try:
+            return predict_boundary(self.problem, state, t0_s, self._flown(prev))
+        except ParameterError:
+            return None
