@@ -59,6 +59,26 @@ def test_shipped_params_file_has_every_parameter_at_its_default_with_a_comment(e
             assert re.search(r"\[[-0-9.e+]+, [-0-9.e+]+\]", lines[i - 1]), lines[i - 1]
 
 
+#: How a row of the executable's README parameter table begins (mpc_node: a list in the text, no table).
+README_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None}
+
+
+@pytest.mark.parametrize("executable", sorted(NODES))
+def test_every_parameter_is_in_the_readme_with_its_default(executable):
+    """The README is where a ROS user looks a parameter up: each is named there in backquotes, and in
+    the node's table (sim, record, replay) its row gives the declared default."""
+    readme = (SRC.parent.parent / "README.md").read_text()
+    params = NODES[executable][2]
+    assert [p.name for p in params if f"`{p.name}`" not in readme] == []
+    if README_ROWS[executable] is None:
+        return
+    for p in params:
+        rows = re.findall(rf"^{re.escape(README_ROWS[executable])}`{p.name}` \| ([^|]+) \|", readme, re.M)
+        assert len(rows) == 1, (executable, p.name, rows)
+        if isinstance(p.default, (int, float)) and not isinstance(p.default, bool):
+            assert float(rows[0].split()[0]) == pytest.approx(float(p.default)), (executable, p.name, rows[0])
+
+
 @pytest.fixture(scope="module")
 def flights(tmp_path_factory, ros_env):
     """record_node and sim_node (free-running, 2 periods), then replay_node of the bag, each from its

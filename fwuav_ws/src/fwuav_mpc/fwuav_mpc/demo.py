@@ -88,7 +88,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
             for ln in lines[shown:]:
                 print(("\r" if tty else "") + f"  {ln}", flush=True)
             shown = len(lines)
-            now = (f"  period {shown + 1}/{periods}: solving, then flying ..." if not free else
+            now = (f"  period {shown} ({shown + 1} of {periods}): solving, then flying ..." if not free else
                    f"  {shown} of {periods} periods solved; the simulator runs free at {real_time_factor:g}x ...")
             if shown < periods and now != progress:
                 print(now, end="\r" if tty else "\n", flush=True)
