@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections import Counter
 import sys
 from pathlib import Path
 
@@ -16,7 +17,7 @@ import known_delta
 from processes import Proc
 
 from fwuav_sim.offline import simulate_to_files
-from fwuav_sim.bag import decoded
+from fwuav_sim.bag import BagReader, decoded
 from fwuav_sim.scenario import resolve
 
 HELPERS = Path(__file__).resolve().parent / "helpers"
@@ -307,3 +308,13 @@ def test_replay_refuses_a_topic_not_in_the_bag(open_loop, tmp_path, ros_env):
                        ros_env, tmp_path)
     assert replay.wait() == 2
     assert "topics: /nope is not in the bag" in replay.output()
+
+
+def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, ros_env):
+    """record_run interrupts the recorder the moment the simulator exits (as a script would): the
+    recorder takes what DDS already delivered before it closes the bag, so no sample is missing."""
+    periods = 10
+    bag, _ = record_run(tmp_path, ros_env, "drained", {"scenario": "hover_abdomen", "periods": periods})
+    counts = dict(Counter(m.topic for m in BagReader(bag).messages()))
+    streams = ["/clock", "/fwuav/body_state", "/fwuav/diagnostics", "/fwuav/odometry", "/fwuav/wing_state"]
+    assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods}, counts

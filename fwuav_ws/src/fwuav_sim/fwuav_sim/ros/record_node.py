@@ -2,7 +2,8 @@
 
 Subscribes (serialized, no deserialization) to every fwuav topic and /clock from start-up, and to
 any other topic under the recorded prefixes as it appears; writes a rosbag2 MCAP bag with
-``bag.BagWriter``. SIGINT/SIGTERM close the bag (summary, index, metadata.yaml). Log and
+``bag.BagWriter``. SIGINT/SIGTERM: it takes what DDS has already delivered (until 0.2 s without a
+message, at most 2 s; ``drain``), then closes the bag (summary, index, metadata.yaml). Log and
 publish times are simulation time (the last /clock received, as ``ros2 bag record
 --use-sim-time``) or wall time; the EventsExecutor gives no per-message source timestamps.
 """
@@ -74,6 +75,7 @@ class RecordNode(Node):
         self.channels: dict[str, int] = {}
         self.types: dict[str, str] = {}
         self.subs = {}
+        self.received = 0
         for name, (topic, msg_type) in ros_io.TOPICS.items():  # known topics: subscribed before any publisher
             full = self.resolve_topic_name(topic)
             if self._wanted(full):
@@ -115,6 +117,7 @@ class RecordNode(Node):
         if cid is None:
             cid = self.channels[topic] = self.bag.add_topic(topic, self.types[topic], _offered(self, topic))
         self.bag.write(cid, self.last_log_ns, data)  # publish time = log time (same clock)
+        self.received += 1
 
     def close(self) -> None:
         self.bag.close()
@@ -133,6 +136,17 @@ def _executor():
         return rclpy.executors.SingleThreadedExecutor()
 
 
+def drain(executor, node: RecordNode, quiet_s: float = 0.2, max_s: float = 2.0) -> None:
+    """After a stop request, take what DDS already delivered (e.g. the last samples of a simulator
+    that has just finished) until no message came for ``quiet_s``, at most ``max_s``."""
+    end = time.monotonic() + max_s
+    last, quiet_since = node.received, time.monotonic()
+    while time.monotonic() < end and time.monotonic() - quiet_since < quiet_s:
+        executor.spin_once(timeout_sec=0.02)
+        if node.received != last:
+            last, quiet_since = node.received, time.monotonic()
+
+
 def main(argv: list[str] | None = None) -> int:
     try:
         stop = node_runtime.init(argv)
@@ -149,6 +163,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         while not stop.requested:
             executor.spin_once(timeout_sec=0.1)
+        drain(executor, node)
     finally:
         node.close()
         counts = node.bag.message_counts()
