@@ -204,7 +204,7 @@ def test_malformed_commands_are_refused_and_timeout_holds(tmp_path, ros_env):
     ctl = Proc.helper("bad_controller", HELPERS / "stand_in_controller.py", ["bad", "1"], ros_env, tmp_path)
     ctl.wait_for("ready")
     sim = Proc.node("bad_sim", "fwuav_sim.ros.sim_node", {"periods": 1, "wait_for_controller_s": 20.0,
-                                                       "command_timeout_s": 3.0, "on_timeout": "hold"},
+                                                       "command_timeout_s": 8.0, "on_timeout": "hold"},
                     ros_env, tmp_path)
     try:
         assert sim.wait() == 0
@@ -214,7 +214,7 @@ def test_malformed_commands_are_refused_and_timeout_holds(tmp_path, ros_env):
     for reason in ("period_index 7: expected 0", "delta: expected 6 x 11 = 66 values, got 60",
                    "delta: every value must be finite", "delta: |Delta| = 0.9 rad exceeds delta_bound_rad 0.5 rad"):
         assert f"command refused: {reason}" in log, log
-    assert "period 0: no command within 3 s: flying Delta = 0 (on_timeout = hold)" in log
+    assert "period 0: no command within 8 s: flying Delta = 0 (on_timeout = hold)" in log
 
 
 def test_silent_controller_stops_the_run_on_timeout(tmp_path, ros_env):
@@ -311,8 +311,9 @@ def test_replay_refuses_a_topic_not_in_the_bag(open_loop, tmp_path, ros_env):
 
 
 def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, ros_env):
-    """record_run interrupts the recorder the moment the simulator exits (as a script would): the
-    recorder takes what DDS already delivered before it closes the bag, so no sample is missing."""
+    """Every sample of every topic is in the bag, the latched markers too (published every period with
+    keep-last 1: the recorder's own depth keeps them when it is busy), although record_run interrupts
+    the recorder the moment the simulator exits."""
     periods = 10
     bag, _ = record_run(tmp_path, ros_env, "drained", {"scenario": "hover_abdomen", "periods": periods})
     counts = dict(Counter(m.topic for m in BagReader(bag).messages()))

@@ -2,8 +2,7 @@
 
 Subscribes (serialized, no deserialization) to every fwuav topic and /clock from start-up, and to
 any other topic under the recorded prefixes as it appears; writes a rosbag2 MCAP bag with
-``bag.BagWriter``. SIGINT/SIGTERM: it takes what DDS has already delivered (until 0.2 s without a
-message, at most 2 s; ``drain``), then closes the bag (summary, index, metadata.yaml). Log and
+``bag.BagWriter``. SIGINT/SIGTERM close the bag (summary, index, metadata.yaml). Log and
 publish times are simulation time (the last /clock received, as ``ros2 bag record
 --use-sim-time``) or wall time; the EventsExecutor gives no per-message source timestamps.
 """
@@ -56,6 +55,18 @@ def _offered(node: Node, topic: str) -> list[dict]:
     return out
 
 
+#: Every subscription of the recorder keeps this many samples, whatever the publisher's depth: a
+#: latched topic (markers, command: keep last 1) published every period would otherwise lose a sample
+#: whenever the recorder takes it later than the next one arrives (a busy recorder lost 1-3 of 10
+#: markers of a fast open-loop flight).
+READER_DEPTH = 1000
+
+
+def reader_qos(offered: QoSProfile) -> QoSProfile:
+    """The publisher's reliability and durability, with the recorder's own depth (READER_DEPTH)."""
+    return QoSProfile(depth=READER_DEPTH, reliability=offered.reliability, durability=offered.durability)
+
+
 class RecordNode(Node):
     def __init__(self) -> None:
         super().__init__("fwuav_recorder")
@@ -75,11 +86,10 @@ class RecordNode(Node):
         self.channels: dict[str, int] = {}
         self.types: dict[str, str] = {}
         self.subs = {}
-        self.received = 0
         for name, (topic, msg_type) in ros_io.TOPICS.items():  # known topics: subscribed before any publisher
             full = self.resolve_topic_name(topic)
             if self._wanted(full):
-                self._subscribe(full, _type_name(msg_type), ros_io.QOS[name])
+                self._subscribe(full, _type_name(msg_type), reader_qos(ros_io.QOS[name]))
         self.create_timer(v["discovery_period_s"], self._discover)
 
     def _wanted(self, topic: str) -> bool:
@@ -99,7 +109,7 @@ class RecordNode(Node):
                 continue
             latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in offered)
             reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in offered)
-            qos = QoSProfile(depth=1000,
+            qos = QoSProfile(depth=READER_DEPTH,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
                              reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT)
             try:
@@ -117,7 +127,6 @@ class RecordNode(Node):
         if cid is None:
             cid = self.channels[topic] = self.bag.add_topic(topic, self.types[topic], _offered(self, topic))
         self.bag.write(cid, self.last_log_ns, data)  # publish time = log time (same clock)
-        self.received += 1
 
     def close(self) -> None:
         self.bag.close()
@@ -136,17 +145,6 @@ def _executor():
         return rclpy.executors.SingleThreadedExecutor()
 
 
-def drain(executor, node: RecordNode, quiet_s: float = 0.2, max_s: float = 2.0) -> None:
-    """After a stop request, take what DDS already delivered (e.g. the last samples of a simulator
-    that has just finished) until no message came for ``quiet_s``, at most ``max_s``."""
-    end = time.monotonic() + max_s
-    last, quiet_since = node.received, time.monotonic()
-    while time.monotonic() < end and time.monotonic() - quiet_since < quiet_s:
-        executor.spin_once(timeout_sec=0.02)
-        if node.received != last:
-            last, quiet_since = node.received, time.monotonic()
-
-
 def main(argv: list[str] | None = None) -> int:
     try:
         stop = node_runtime.init(argv)
@@ -163,7 +161,6 @@ def main(argv: list[str] | None = None) -> int:
     try:
         while not stop.requested:
             executor.spin_once(timeout_sec=0.1)
-        drain(executor, node)
     finally:
         node.close()
         counts = node.bag.message_counts()
