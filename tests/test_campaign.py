@@ -135,20 +135,19 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
 
 def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_path):
     sched_file = tmp_path / "scheduler.json"
-    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
-                        "--no-dashboard", "--scheduler-file", str(sched_file)], tmp_path / "scheduler.log")
+    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
+                                   tmp_path / "scheduler.log")
     workers = None
     try:
-        end = time.monotonic() + 60
-        while not sched_file.exists() and time.monotonic() < end and scheduler.poll() is None:
-            time.sleep(0.1)
-        assert sched_file.exists(), (tmp_path / "scheduler.log").read_text()
-        time.sleep(0.2)
-        address = json.loads(sched_file.read_text())["address"]
+        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
         assert address.startswith("tcp://127.0.0.1:")
-        workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file", str(sched_file),
-                          "--nworkers", "2", "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
-                         tmp_path / "workers.log")
+        workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file",
+                                      str(sched_file), "--nworkers", "2", "--nthreads", "1", "--no-dashboard",
+                                      "--host", "127.0.0.1"], tmp_path / "workers.log")
+        end = time.monotonic() + 120  # both workers registered before the campaign connects (a safety net)
+        while (tmp_path / "workers.log").read_text().count("Registered to") < 2 and time.monotonic() < end:
+            time.sleep(0.1)
         out = tmp_path / "sched"
         run = campaign([*OPEN, "--scheduler", address], out)
         assert run.returncode == 0, run.stdout + run.stderr + (tmp_path / "workers.log").read_text()
@@ -160,10 +159,22 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         stop_group(scheduler)
 
 
+def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
+    """The address in Dask's scheduler file, once the file is there and whole (parses as JSON)."""
+    end = time.monotonic() + 60
+    while time.monotonic() < end and scheduler.poll() is None:
+        try:
+            return json.loads(sched_file.read_text())["address"]
+        except (OSError, ValueError, KeyError):
+            time.sleep(0.1)
+    raise AssertionError(f"no scheduler file {sched_file}:\n{log.read_text()}")
+
+
 def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
     out = tmp_path / "killed"
     log = tmp_path / "killed.log"
-    proc = start_in_own_group([FWUAV, "campaign", *OPEN, "--workers", "2", "-o", str(out)], log)
+    # one worker: the 10 runs after the second part take ~2 s, the window in which the kill must land
+    proc = start_in_own_group([FWUAV, "campaign", *OPEN, "--workers", "1", "-o", str(out)], log)
     try:
         end = time.monotonic() + 240
         while time.monotonic() < end and proc.poll() is None and len(list((out / "parts").glob("run-*.parquet"))) < 2:
@@ -186,8 +197,9 @@ def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
 def test_ctrl_c_stops_and_says_how_to_resume(tmp_path):
     out = tmp_path / "interrupted"
     log = tmp_path / "int.log"
-    proc = start_in_own_group([FWUAV, "campaign", "--controller", "open-loop", "--runs", "40", "--periods", "5", "--workers", "2",
-                   "-o", str(out)], log)
+    # 400 runs: far more than finish before the interrupt (open loop, ~1,500 runs/min on 2 workers)
+    proc = start_in_own_group([FWUAV, "campaign", "--controller", "open-loop", "--runs", "400", "--periods", "5",
+                               "--workers", "2", "-o", str(out)], log)
     try:
         end = time.monotonic() + 240
         while time.monotonic() < end and proc.poll() is None and not list((out / "parts").glob("run-*.parquet")):

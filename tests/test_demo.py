@@ -145,22 +145,25 @@ def test_outcome_rules():
 
 
 def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_time(tmp_path, ros_env):
-    """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, far more than a solve): the MPC
-    solves one period ahead from the boundary it predicts, the simulator runs free after the first
-    command, every period flies its own command (flown again offline from the recorded states), and
-    the boundary errors are those of the in-process lock-step loop."""
+    """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, ~20x a solve of this small budget,
+    one descent with one Jacobian): the MPC solves one period ahead from the boundary it predicts, the
+    simulator runs free after the first command, every period flies its own command (flown again
+    offline from the recorded states), and the boundary errors are those of the in-process lock-step
+    loop with the same solver settings."""
     from fwuav_mpc.bench import closed_loop
     from fwuav_mpc.mpc import SolverOptions
     from fwuav_mpc.problem import problem_from
     from fwuav_sim.scenario import load_scenario
 
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "0.02")
+    budget = {"max_jacobians": 1, "extra_starts": 0}
+    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "0.02",
+               *(f"--{k.replace('_', '-')}={v}" for k, v in budget.items()))
     assert run.returncode == 0, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
     assert summary["outcome"] == "stabilised" and summary["periods_flown_without_their_command"] == []
     assert summary["real_time_factor"] == 0.02 and "free-running" in summary["mode"]
-    lockstep = closed_loop(problem_from(load_scenario("hover_abdomen")), SolverOptions(), 2)["errors"]
+    lockstep = closed_loop(problem_from(load_scenario("hover_abdomen")), SolverOptions(**budget), 2)["errors"]
     flown = [b["error_controlled"] for b in summary["boundaries"]]
     np.testing.assert_allclose(flown, lockstep, rtol=0, atol=1e-9)
     sim_log = (out / "logs" / "sim.log").read_text()

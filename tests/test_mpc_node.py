@@ -28,7 +28,7 @@ def closed_loop(tmp_path_factory, ros_env):
     sim = None
     try:
         rec.wait_for("recording to")
-        mpc.wait_for("mpc ready")
+        mpc.wait_for("mpc ready", timeout=240)  # a safety net: a cold numba cache compiles first
         sim = Proc.node("sim", "fwuav_sim.ros.sim_node", {"scenario": "paper_initial", "periods": 1,
                                                       "wait_for_subscribers": 2, "wait_for_controller_s": 30.0,
                                                       "command_timeout_s": 60.0, "on_timeout": "stop"},
@@ -82,7 +82,7 @@ def test_ahead_a_boundary_off_its_prediction_is_reported(tmp_path, ros_env):
                                                         "max_jacobians": 1, "extra_starts": 0}, ros_env, tmp_path)
     plant = None
     try:
-        mpc.wait_for("mpc ready")
+        mpc.wait_for("mpc ready", timeout=240)  # a safety net: a cold numba cache compiles first
         plant = Proc.helper("plant", helpers / "stand_in_plant.py", [], ros_env, tmp_path)
         plant.wait_for("boundary 1 sent", timeout=120)
         line = mpc.wait_for(r"mpc: boundary 1 is .*", timeout=30)

@@ -34,7 +34,9 @@ def crashed(tmp_path_factory, ros_env):
     rec_b = Proc.node("witness", "fwuav_sim.ros.record_node", {"output": str(witness), "time_source": "wall"}, ros_env, tmp)
     rec_a.wait_for("recording to")
     rec_b.wait_for("recording to")
-    sim = Proc.node("sim", "fwuav_sim.ros.sim_node", {"periods": 0, "lockstep": False, "real_time_factor": 1.0,
+    # 0.2x real time (~1,200 messages/s): the two recorders and the simulator leave CPU to spare on a
+    # loaded 2-core machine, so the recorders' receive times stay within DELIVERY_MARGIN_S of each other
+    sim = Proc.node("sim", "fwuav_sim.ros.sim_node", {"periods": 0, "lockstep": False, "real_time_factor": 0.2,
                                                   "wait_for_subscribers": 2}, ros_env, tmp)
     try:
         end = time.monotonic() + 60

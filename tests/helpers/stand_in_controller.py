@@ -3,7 +3,7 @@
 usage: stand_in_controller.py MODE PERIODS
   good    answer period p with known_delta.knots(p)
   bad     send four malformed commands for each period (wrong period, wrong length, NaN,
-          beyond the bound), 0.3 s apart, and nothing valid
+          beyond the bound), 0.5 s apart, and nothing valid
   silent  offer the command topic but never publish
 Prints "answered P" per period and "ready" once subscribed.
 """
@@ -60,7 +60,7 @@ def main() -> int:
                     if i == 1:  # right knot times, one knot column short
                         cmd.knot_times_s = (t + np.arange(known_delta.N_S + 1) * T / known_delta.N_S).tolist()
                     pub.publish(cmd)
-                    end = time.monotonic() + 0.3
+                    end = time.monotonic() + 0.5  # the simulator takes each before the next (keep last 1)
                     while time.monotonic() < end:
                         rclpy.spin_once(node, timeout_sec=0.05)
             answered.add(p)

@@ -41,7 +41,9 @@ INITIAL = "paper_initial"
 
 
 def _domain() -> int | None:
-    return None if os.environ.get("ROS_DOMAIN_ID") else 30 + os.getpid() % 60
+    # 20-49: below the bench's 50-59 and the tests' 60-101, all under 102 (Fast DDS ports outside Linux's
+    # ephemeral range; tests/conftest.py)
+    return None if os.environ.get("ROS_DOMAIN_ID") else 20 + os.getpid() % 30
 
 
 def demo_scenario(out: Path, variant: str, periods: int) -> Path:

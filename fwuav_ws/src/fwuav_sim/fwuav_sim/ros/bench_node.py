@@ -17,7 +17,7 @@ DONE = re.compile(r"done: (\d+) periods, .* in ([0-9.]+) s wall")
 
 
 def _env() -> dict:
-    return loopback_env(221 + os.getpid() % 10)  # apart from the tests' domains 120-219
+    return loopback_env(50 + os.getpid() % 10)  # apart from the demo's 20-49 and the tests' 60-101
 
 
 def _rss_mib(pid: int) -> float:
