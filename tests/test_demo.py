@@ -146,7 +146,7 @@ def test_outcome_rules():
 
 def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_time(tmp_path, ros_env):
     """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, ~20x a solve of this small budget,
-    one descent with one Jacobian): the MPC solves one period ahead from the boundary it predicts, the
+    one descent): the MPC solves one period ahead from the boundary it predicts, the
     simulator runs free after the first command, every period flies its own command (flown again
     offline from the recorded states), and the boundary errors are those of the in-process lock-step
     loop with the same solver settings."""
@@ -156,7 +156,7 @@ def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_ti
     from fwuav_sim.scenario import load_scenario
 
     out = tmp_path / "run"
-    budget = {"max_jacobians": 1, "extra_starts": 0}
+    budget = {"extra_starts": 0}  # one descent (0.2 s here; with one Jacobian too it does not stabilise)
     run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "0.02",
                *(f"--{k.replace('_', '-')}={v}" for k, v in budget.items()))
     assert run.returncode == 0, run.stdout + run.stderr
