@@ -59,33 +59,39 @@ def _rss_bytes() -> int:
     return int(psutil.Process().memory_info().rss)
 
 
-#: How often [s] a waiting ``map_unordered`` looks for finished items and for a Ctrl-C.
+#: How often [s] a waiting ``map_unordered`` or ``first_done`` looks for finished items.
 POLL_S = 0.05
 
 
 class DeferredSigint:
-    """``with DeferredSigint() as sigint: ... sigint.check()``: while the block runs, SIGINT in the
-    main thread only sets ``hit``; ``check()`` raises KeyboardInterrupt then, at a place of our
-    choosing.
+    """``with DeferredSigint() as sigint: <one blocking Dask call>`` then ``sigint.check()``: while the
+    block runs, SIGINT in the main thread only sets ``hit``; ``check()`` raises KeyboardInterrupt.
 
     Why: a KeyboardInterrupt raised inside distributed's ``sync()`` (every blocking Client call)
     before its coroutine has started makes its cancel callback fail with a NameError, which tornado
-    logs as a traceback on the user's terminal (distributed 2026.11.0, ``utils.sync.cancel``). Outside
-    the main thread, or when SIGINT is not Python's default handler (ignored, or the caller's own),
-    nothing is changed.
+    logs as a traceback on the user's terminal (distributed 2026.11.0, ``utils.sync.cancel``). Only
+    those calls are wrapped (``_blocking``); waiting between them is a plain ``time.sleep`` poll, which
+    a Ctrl-C interrupts at once. Outside the main thread, or when SIGINT is neither Python's default
+    handler nor another DeferredSigint's (ignored, or the caller's own), nothing is changed; inside
+    another DeferredSigint, ``check()`` also sees the outer one's signal.
     """
 
     def __init__(self) -> None:
         self.hit = False
         self._old = None
+        self._outer: DeferredSigint | None = None
 
     def _handle(self, signum, frame) -> None:
         self.hit = True
 
     def __enter__(self) -> "DeferredSigint":
-        if (threading.current_thread() is threading.main_thread()
-                and signal.getsignal(signal.SIGINT) is signal.default_int_handler):
+        if threading.current_thread() is not threading.main_thread():
+            return self
+        current = signal.getsignal(signal.SIGINT)
+        if current is signal.default_int_handler:
             self._old = signal.signal(signal.SIGINT, self._handle)
+        elif isinstance(getattr(current, "__self__", None), DeferredSigint):
+            self._outer = current.__self__
         return self
 
     def __exit__(self, *exc) -> None:
@@ -95,26 +101,25 @@ class DeferredSigint:
 
     def check(self) -> None:
         """KeyboardInterrupt if SIGINT arrived since the block began."""
-        if self.hit:
+        if self.hit or (self._outer is not None and self._outer.hit):
             raise KeyboardInterrupt
 
 
 def _blocking(call: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
-    """``call(*args, **kwargs)``, a blocking Client call, with a Ctrl-C meanwhile raised after it returns."""
+    """``call(*args, **kwargs)``, a short blocking Client call, with a Ctrl-C meanwhile raised when it
+    has returned or raised (KeyboardInterrupt then replaces its exception)."""
     with DeferredSigint() as sigint:
-        result = call(*args, **kwargs)
-    sigint.check()
-    return result
+        try:
+            return call(*args, **kwargs)
+        finally:
+            sigint.check()
 
 
 def first_done(futures: set) -> tuple[set, set]:
-    """(done, not done) once one of the futures (Dask's or concurrent.futures') has finished;
-    waits by polling ``done()`` every ``POLL_S``, so a Ctrl-C meanwhile is raised here, not inside Dask."""
-    with DeferredSigint() as sigint:
-        while not any(f.done() for f in futures):
-            sigint.check()
-            time.sleep(POLL_S)
-    sigint.check()
+    """(done, not done) once one of the futures (Dask's or concurrent.futures') has finished; waits by
+    polling ``done()`` (no Dask call) every ``POLL_S``."""
+    while not any(f.done() for f in futures):
+        time.sleep(POLL_S)
     done = {f for f in futures if f.done()}
     return done, set(futures) - done
 
@@ -151,8 +156,9 @@ class Engine:
         self.start()
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc) -> None:
+        if self.close() and exc_type is None:
+            raise KeyboardInterrupt  # a Ctrl-C while closing, with nothing else on its way out
 
     def start(self) -> None:
         from distributed import Client, LocalCluster
@@ -173,22 +179,38 @@ class Engine:
             finally:
                 if main:
                     signal.signal(signal.SIGINT, old)
-            self.client = _blocking(Client, self.cluster)
+            try:
+                with DeferredSigint() as sigint:
+                    self.client = Client(self.cluster)
+                sigint.check()
+            except BaseException:
+                self.close()
+                raise
             return
         try:
-            self.client = _blocking(Client, self.scheduler, timeout=self.connect_timeout_s)
+            # not deferred: connecting may take up to connect_timeout_s, and a Ctrl-C must stop it at once
+            self.client = Client(self.scheduler, timeout=self.connect_timeout_s)
         except (OSError, TimeoutError) as exc:
             raise EngineError(f"--scheduler {self.scheduler}: cannot reach a Dask scheduler there ({exc})") from None
         try:
-            _blocking(self.client.wait_for_workers, 1, timeout=self.connect_timeout_s)
-        except (OSError, TimeoutError):
+            self._wait_for_a_worker()
+        except BaseException:
             self.close()
-            raise EngineError(f"--scheduler {self.scheduler}: no worker connected within "
-                              f"{self.connect_timeout_s:g} s (start some with `dask worker {self.scheduler}`)") from None
+            raise
 
-    def close(self) -> None:
-        """Close the client and the embedded cluster; a Ctrl-C meanwhile does not stop the closing."""
-        with DeferredSigint():
+    def _wait_for_a_worker(self) -> None:
+        """Until a worker is connected to the scheduler (polled; EngineError after connect_timeout_s)."""
+        end = time.monotonic() + self.connect_timeout_s
+        while self.n_workers < 1:
+            if time.monotonic() > end:
+                raise EngineError(f"--scheduler {self.scheduler}: no worker connected within "
+                                  f"{self.connect_timeout_s:g} s (start some with `dask worker {self.scheduler}`)")
+            time.sleep(POLL_S * 4)
+
+    def close(self) -> bool:
+        """Close the client and the embedded cluster; a Ctrl-C meanwhile does not stop the closing.
+        True if one came (the caller decides: raise it, or it is already stopping)."""
+        with DeferredSigint() as sigint:
             for thing in (self.client, self.cluster):
                 if thing is not None:
                     try:
@@ -196,6 +218,7 @@ class Engine:
                     except Exception:  # noqa: BLE001 - closing after Ctrl-C or a lost scheduler
                         pass
         self.client = self.cluster = None
+        return sigint.hit
 
     # -- what runs where --------------------------------------------------------------------------
     @property
@@ -221,40 +244,38 @@ class Engine:
         """Submit ``fn(item)`` for every item; yield a Done per item as it finishes (any order).
 
         A function that raises yields Done with ``error`` set (the others go on). Leaving the loop
-        early (break, an exception, Ctrl-C) cancels whatever has not finished. Ctrl-C (SIGINT in
-        the main thread) surfaces as KeyboardInterrupt from this iterator, between Dask calls
-        (see ``DeferredSigint``), within ``POLL_S`` of the signal.
+        early (break, an exception, Ctrl-C) cancels whatever has not finished. The wait between
+        items is a ``time.sleep`` poll, where a Ctrl-C raises KeyboardInterrupt at once; the Dask
+        calls (a result, the cancel) hold it until they return (``_blocking``).
         """
         from distributed import as_completed
 
-        with DeferredSigint() as sigint:
-            futures, token = {}, uuid.uuid4().hex[:8]
-            for i, item in enumerate(items):
-                fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
-                futures[fut.key] = (i, item, fut)
-            pending = set(futures)
-            finished = as_completed([f for _, _, f in futures.values()])
-            try:
-                while not finished.is_empty():
-                    sigint.check()
-                    if not finished.has_ready():
-                        time.sleep(POLL_S)
-                        continue
-                    fut = next(finished)
-                    i, item, _ = futures[fut.key]
-                    pending.discard(fut.key)
-                    try:
-                        result, error = fut.result(), None
-                    except Exception as exc:  # noqa: BLE001 - the function's failure is data here
-                        result, error = None, _task_error(exc)
-                    fut.release()
-                    yield Done(i, item, result, error)
-            finally:
-                if pending and self.client is not None:
-                    try:
-                        self.client.cancel([futures[k][2] for k in pending])
-                    except Exception:  # noqa: BLE001 - the scheduler may already be gone
-                        pass
+        futures, token = {}, uuid.uuid4().hex[:8]
+        for i, item in enumerate(items):  # submit only queues a message: no blocking call
+            fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
+            futures[fut.key] = (i, item, fut)
+        pending = set(futures)
+        finished = as_completed([f for _, _, f in futures.values()])
+        try:
+            while not finished.is_empty():
+                if not finished.has_ready():
+                    time.sleep(POLL_S)
+                    continue
+                fut = next(finished)
+                i, item, _ = futures[fut.key]
+                pending.discard(fut.key)
+                try:
+                    result, error = _blocking(fut.result), None
+                except Exception as exc:  # noqa: BLE001 - the function's failure is data here
+                    result, error = None, _task_error(exc)
+                fut.release()
+                yield Done(i, item, result, error)
+        finally:
+            if pending and self.client is not None:
+                try:
+                    _blocking(self.client.cancel, [futures[k][2] for k in pending])
+                except Exception:  # noqa: BLE001 - the scheduler may already be gone
+                    pass
 
 
 class Progress:

@@ -1,6 +1,7 @@
 """The Dask engine (fwuav_sim/engine.py) on an embedded one-worker LocalCluster: results, failures as
-data, and Ctrl-C in the main thread surfacing as KeyboardInterrupt from map_unordered with nothing
-logged and the engine still usable."""
+data, and Ctrl-C in the main thread: held during a blocking Dask call and raised when it returns,
+raised at once elsewhere (the wait between items, the caller's own work), nothing logged, the engine
+still usable."""
 from __future__ import annotations
 
 import os
@@ -8,10 +9,19 @@ import signal
 
 import pytest
 
-from fwuav_sim.engine import DeferredSigint, Engine
+from fwuav_sim.engine import DeferredSigint, Engine, _blocking
 
 #: How long an interrupted item keeps its worker busy after sending the signal [s].
 HANG_S = 1.0
+
+
+@pytest.fixture(autouse=True)
+def sigint_as_under_a_terminal():
+    """SIGINT at Python's default in every test, even when the test run was started in the background
+    (which hands it SIG_IGN: DeferredSigint then rightly changes nothing)."""
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, old)
 
 
 @pytest.fixture(scope="module")
@@ -57,13 +67,40 @@ def test_ctrl_c_surfaces_from_map_unordered_and_nothing_is_logged(engine, delay_
     assert "Traceback" not in err and "Error" not in err, err
 
 
-def test_ctrl_c_while_the_caller_handles_an_item_is_raised_at_the_next_item(engine):
-    reached = []
+def test_a_blocking_client_call_finishes_before_its_ctrl_c_is_raised(engine):
+    finished = []
+
+    def call():
+        os.kill(os.getpid(), signal.SIGINT)  # a Ctrl-C just as the call starts
+        info = engine.client.scheduler_info(n_workers=-1)
+        finished.append(len(info["workers"]))
+        return info
+
     with pytest.raises(KeyboardInterrupt):
-        for _ in engine.map_unordered(_negate, [1, 2]):
+        _blocking(call)
+    assert finished == [1]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+@pytest.mark.parametrize("items", [[1], [1, 2]], ids=["last item", "more to come"])
+def test_ctrl_c_while_the_caller_handles_an_item_stops_the_loop_there(engine, items):
+    handled = []
+    with pytest.raises(KeyboardInterrupt):
+        for done in engine.map_unordered(_negate, items):
+            handled.append(done.item)
             os.kill(os.getpid(), signal.SIGINT)  # as a Ctrl-C while the campaign writes a part
-            reached.append(engine.n_workers)  # a blocking Client call meanwhile is not interrupted
-    assert reached == [1]
+            handled.append("after the signal")
+    assert len(handled) == 1 and signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert [d.result for d in engine.map_unordered(_negate, [5])] == [-5]
+
+
+def test_an_inner_deferral_sees_the_outer_ones_signal():
+    with DeferredSigint() as outer:
+        with DeferredSigint() as inner:
+            os.kill(os.getpid(), signal.SIGINT)
+        assert outer.hit
+        with pytest.raises(KeyboardInterrupt):
+            inner.check()
 
 
 def test_deferred_sigint_raises_at_check_only():

@@ -278,9 +278,13 @@ def _search(problem: HoverProblem, given: np.ndarray | None, budget: SearchBudge
         return None
     try:
         print(f"  engine: {pool.describe()}", file=sys.stderr, flush=True)
-        return multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool, t0=t0)
-    finally:
+        outcome = multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool, t0=t0)
+    except BaseException:
         pool.close()
+        raise
+    if pool.close():
+        raise KeyboardInterrupt  # it came while the engine closed: still no orbit written
+    return outcome
 
 
 def _report(problem: HoverProblem, outcome: SearchOutcome, budget: SearchBudget, args, record: dict, out: Path,
