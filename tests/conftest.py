@@ -7,16 +7,18 @@ from pathlib import Path
 
 import pytest
 
+from fwuav_sim.ros.launch import DOMAINS
+
 TESTS_DIR = Path(__file__).resolve().parent
 sys.path.insert(0, str(TESTS_DIR / "helpers"))
 
 
 #: The test runs' ROS_DOMAIN_ID range, movable by the user (README, "The two commands"): each run
 #: takes FWUAV_TEST_DOMAIN_BASE + (pid % FWUAV_TEST_DOMAIN_COUNT), so concurrent runs on one host
-#: do not meet. Default 60-101: clear of the default domain 0, of the demo's 20-49 and the bench's
-#: 50-59, and below 102, where Fast DDS's ports (7400 + 250 d + ...) would enter Linux's ephemeral range
-#: 32768-60999 and could be taken by any other socket (the ROS 2 docs advise 0-101 on Linux).
-DOMAIN_BASE_DEFAULT, DOMAIN_COUNT_DEFAULT, DOMAIN_MAX = 60, 42, 232  # 232: the largest ROS 2 allows
+#: do not meet. Default: fwuav_sim.ros.launch.DOMAINS["tests"] (60-101, clear of the default domain 0,
+#: of the demo's and the bench's ranges, and below 102; see there).
+DOMAIN_BASE_DEFAULT, DOMAIN_COUNT_DEFAULT = DOMAINS["tests"].start, len(DOMAINS["tests"])
+DOMAIN_MAX = 232  # the largest ROS 2 allows
 
 
 def domain_range(environ=os.environ) -> range:

@@ -59,24 +59,29 @@ def test_shipped_params_file_has_every_parameter_at_its_default_with_a_comment(e
             assert re.search(r"\[[-0-9.e+]+, [-0-9.e+]+\]", lines[i - 1]), lines[i - 1]
 
 
-#: How a row of the executable's README parameter table begins (mpc_node: a list in the text, no table).
+#: How a row of the executable's README parameter table begins (mpc_node: a list in its paragraph).
 README_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None}
+README = (SRC.parent.parent / "README.md").read_text()
 
 
-@pytest.mark.parametrize("executable", sorted(NODES))
-def test_every_parameter_is_in_the_readme_with_its_default(executable):
-    """The README is where a ROS user looks a parameter up: each is named there in backquotes, and in
-    the node's table (sim, record, replay) its row gives the declared default."""
-    readme = (SRC.parent.parent / "README.md").read_text()
-    params = NODES[executable][2]
-    assert [p.name for p in params if f"`{p.name}`" not in readme] == []
+def mpc_paragraph() -> str:
+    """The README paragraph that lists mpc_node's parameters: '`mpc_node` (parameters ... )'."""
+    start = README.index("`mpc_node` (parameters")
+    return README[start:README.index(")\nsolves at every period boundary", start)]
+
+
+@pytest.mark.parametrize("executable, param", [(e, p) for e in sorted(NODES) for p in NODES[e][2]],
+                         ids=lambda v: v if isinstance(v, str) else v.name)
+def test_every_parameter_is_in_the_readme_with_its_default(executable, param):
+    """The README is where a ROS user looks a parameter up: the sim, record and replay tables have one
+    row per parameter with its declared default; the MPC node's paragraph names each of its own."""
     if README_ROWS[executable] is None:
+        assert f"`{param.name}`" in mpc_paragraph()
         return
-    for p in params:
-        rows = re.findall(rf"^{re.escape(README_ROWS[executable])}`{p.name}` \| ([^|]+) \|", readme, re.M)
-        assert len(rows) == 1, (executable, p.name, rows)
-        if isinstance(p.default, (int, float)) and not isinstance(p.default, bool):
-            assert float(rows[0].split()[0]) == pytest.approx(float(p.default)), (executable, p.name, rows[0])
+    rows = re.findall(rf"^{re.escape(README_ROWS[executable])}`{param.name}` \| ([^|]+) \|", README, re.M)
+    assert len(rows) == 1, rows
+    if isinstance(param.default, (int, float)) and not isinstance(param.default, bool):
+        assert float(rows[0].split()[0]) == pytest.approx(float(param.default)), rows[0]
 
 
 @pytest.fixture(scope="module")

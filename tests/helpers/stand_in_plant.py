@@ -11,6 +11,7 @@ import sys
 import time
 
 import rclpy
+from rclpy.qos import QoSProfile
 
 from fwuav_msgs.msg import BodyState
 from fwuav_sim.ros import messages as ros_io
@@ -42,7 +43,9 @@ def main() -> int:
             print(f"commanded {msg.period_index}", flush=True)
 
     c_topic, c_type = ros_io.TOPICS["command"]
-    node.create_subscription(c_type, c_topic, on_command, ros_io.QOS["command"])
+    q = ros_io.QOS["command"]  # its reliability and durability, but every command kept, not the last only
+    node.create_subscription(c_type, c_topic, on_command,
+                             QoSProfile(depth=10, reliability=q.reliability, durability=q.durability))
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and pub.get_subscription_count() < 1:
         rclpy.spin_once(node, timeout_sec=0.05)

@@ -21,7 +21,7 @@ import yaml
 
 from fwuav_sim.bag import decoded
 from fwuav_sim.benchmark import load_average
-from fwuav_sim.ros.launch import NodeProcess, loopback_env
+from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
@@ -41,9 +41,7 @@ INITIAL = "paper_initial"
 
 
 def _domain() -> int | None:
-    # 20-49: below the bench's 50-59 and the tests' 60-101, all under 102 (Fast DDS ports outside Linux's
-    # ephemeral range; tests/conftest.py)
-    return None if os.environ.get("ROS_DOMAIN_ID") else 20 + os.getpid() % 30
+    return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
 
 def demo_scenario(out: Path, variant: str, periods: int) -> Path:

@@ -99,11 +99,15 @@ class MpcNode(Node):
         if msg.substep_index == 0:
             gap = self.schedule.on_boundary(msg.period_index, msg.time_s, ros_io.body_state_from_message(msg))
             if gap is not None:
-                p = msg.period_index
-                print(f"mpc: boundary {p} is {gap:.3g} (weighted) from its prediction"
-                      + (f": period {p - 1} was not flown with the command sent for it (it came late: a solve took "
-                         f"longer than T / real-time factor) or the simulator's model differs from the MPC's"
-                         if gap > PREDICTION_TOL else ""), flush=True)
+                print(f"mpc: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
+                      + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
+
+    def _why_off(self, period: int) -> str:
+        if period not in self.schedule.commands:
+            return (f": period {period} (no command sent: predicted with Delta = 0) did not fly as predicted: the "
+                    f"simulator's model differs from the MPC's")
+        return (f": period {period} was not flown with the command sent for it (it came late: a solve took longer "
+                f"than T / real-time factor) or the simulator's model differs from the MPC's")
 
     def publish_tracking_error(self, msg) -> None:
         """The error of this body state against the reference orbit (tracking.tracking_error)."""

@@ -90,22 +90,27 @@ def test_a_prediction_that_leaves_the_envelope_is_not_answered_and_says_why(orbi
     assert job.period == 1 and job.state is None and "prediction of the next boundary" in job.why
 
 
-@pytest.mark.parametrize("flew_its_command", [True, False])
-def test_ahead_compares_each_measured_boundary_with_its_prediction(orbit, problem, flew_its_command):
-    """Flown with its command (here: flown independently), the boundary is its prediction to round-off;
-    flown with Delta = 0 instead (a late command), it is off by the weighted distance of the two flights."""
-    T, x0 = problem.T_s, orbit.state0
+def _ahead_through_period_0(orbit, problem) -> AnswerSchedule:
     s = AnswerSchedule(problem, ahead=True)
-    assert s.on_boundary(0, 0.0, x0) is None  # nothing was predicted for the first boundary
+    assert s.on_boundary(0, 0.0, orbit.state0) is None  # nothing was predicted for the first boundary
     answer_all(s, problem)  # period 0 from x0, period 1 from its predicted boundary
-    with_command = flown(orbit, problem, x0, 0.0, knots_for(problem, 0))
-    x1 = with_command if flew_its_command else flown(orbit, problem, x0, 0.0, np.zeros((6, problem.n_s + 1)))
-    gap = s.on_boundary(1, T, BodyState.from_vector(x1))
-    if flew_its_command:
-        assert gap < 1e-12
-    else:
-        assert gap == pytest.approx(np.linalg.norm(problem.W_x * (x1 - with_command)), rel=1e-9)
-        assert gap > PREDICTION_TOL
+    return s
+
+
+def test_ahead_a_boundary_flown_with_its_command_is_its_prediction(orbit, problem):
+    s = _ahead_through_period_0(orbit, problem)
+    x1 = flown(orbit, problem, orbit.state0, 0.0, knots_for(problem, 0))  # flown here, independently
+    assert s.on_boundary(1, problem.T_s, BodyState.from_vector(x1)) < 1e-12
+
+
+def test_ahead_a_boundary_flown_without_its_command_is_off_by_the_flights_distance(orbit, problem):
+    """The command came late: the simulator flew Delta = 0."""
+    s = _ahead_through_period_0(orbit, problem)
+    with_command = flown(orbit, problem, orbit.state0, 0.0, knots_for(problem, 0))
+    x1 = flown(orbit, problem, orbit.state0, 0.0, np.zeros((6, problem.n_s + 1)))
+    gap = s.on_boundary(1, problem.T_s, BodyState.from_vector(x1))
+    assert gap == pytest.approx(np.linalg.norm(problem.W_x * (x1 - with_command)), rel=1e-9)
+    assert gap > PREDICTION_TOL
 
 
 def test_lockstep_predicts_nothing(orbit, problem):

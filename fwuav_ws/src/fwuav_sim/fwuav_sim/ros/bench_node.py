@@ -3,21 +3,20 @@ wall time per flapping period, real-time factor, and the recorder's memory over 
 Called from ``./fwuav bench``; a measurement, not a test."""
 from __future__ import annotations
 
-import os
 import re
 import time
 from pathlib import Path
 
 import yaml
 
-from fwuav_sim.ros.launch import NodeProcess, loopback_env
+from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain
 from fwuav_sim.topics import topic
 
 DONE = re.compile(r"done: (\d+) periods, .* in ([0-9.]+) s wall")
 
 
 def _env() -> dict:
-    return loopback_env(50 + os.getpid() % 10)  # apart from the demo's 20-49 and the tests' 60-101
+    return loopback_env(own_domain("bench"))  # launch.DOMAINS
 
 
 def _rss_mib(pid: int) -> float:

@@ -10,6 +10,20 @@ import time
 from pathlib import Path
 
 
+#: The ROS_DOMAIN_IDs fwuav's own runs take when the user set none, one range per kind of run so that
+#: concurrent runs on a host do not meet (a run takes range[pid % len(range)]). All below 102: from
+#: there on Fast DDS's ports (7400 + 250 d + ...) lie in Linux's ephemeral range 32768-60999, where
+#: any other socket may hold them (the ROS 2 docs advise 0-101 on Linux). tests/conftest.py takes the
+#: tests' range from here (movable with FWUAV_TEST_DOMAIN_BASE / _COUNT).
+DOMAINS = {"demo": range(20, 50), "bench": range(50, 60), "tests": range(60, 102)}
+
+
+def own_domain(kind: str, pid: int | None = None) -> int:
+    """A domain of ``DOMAINS[kind]`` for this process."""
+    r = DOMAINS[kind]
+    return r[(os.getpid() if pid is None else pid) % len(r)]
+
+
 def loopback_env(domain_id: int | None = None) -> dict:
     """os.environ with DDS discovery on this host only, and a ROS_DOMAIN_ID if given."""
     env = dict(os.environ)

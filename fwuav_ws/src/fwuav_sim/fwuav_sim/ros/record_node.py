@@ -62,9 +62,9 @@ def _offered(node: Node, topic: str) -> list[dict]:
 READER_DEPTH = 1000
 
 
-def reader_qos(offered: QoSProfile) -> QoSProfile:
-    """The publisher's reliability and durability, with the recorder's own depth (READER_DEPTH)."""
-    return QoSProfile(depth=READER_DEPTH, reliability=offered.reliability, durability=offered.durability)
+def reader_qos(reliability: ReliabilityPolicy, durability: DurabilityPolicy) -> QoSProfile:
+    """The recorder's subscription QoS: the publishers' reliability and durability, its own depth."""
+    return QoSProfile(depth=READER_DEPTH, reliability=reliability, durability=durability)
 
 
 class RecordNode(Node):
@@ -89,7 +89,8 @@ class RecordNode(Node):
         for name, (topic, msg_type) in ros_io.TOPICS.items():  # known topics: subscribed before any publisher
             full = self.resolve_topic_name(topic)
             if self._wanted(full):
-                self._subscribe(full, _type_name(msg_type), reader_qos(ros_io.QOS[name]))
+                q = ros_io.QOS[name]
+                self._subscribe(full, _type_name(msg_type), reader_qos(q.reliability, q.durability))
         self.create_timer(v["discovery_period_s"], self._discover)
 
     def _wanted(self, topic: str) -> bool:
@@ -109,9 +110,8 @@ class RecordNode(Node):
                 continue
             latched = all(i.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for i in offered)
             reliable = all(i.qos_profile.reliability == ReliabilityPolicy.RELIABLE for i in offered)
-            qos = QoSProfile(depth=READER_DEPTH,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE,
-                             reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT)
+            qos = reader_qos(ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+                             DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
             try:
                 self._subscribe(topic, types[0], qos)
             except (ImportError, AttributeError) as exc:
