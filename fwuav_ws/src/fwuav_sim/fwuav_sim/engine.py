@@ -153,7 +153,8 @@ class Engine:
 
     # -- life cycle -------------------------------------------------------------------------------
     def __enter__(self) -> "Engine":
-        self.start()
+        if self.client is None:  # an engine already started (start()) is entered as it is
+            self.start()
         return self
 
     def __exit__(self, exc_type, *exc) -> None:

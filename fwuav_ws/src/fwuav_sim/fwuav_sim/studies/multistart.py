@@ -276,15 +276,9 @@ def _search(problem: HoverProblem, given: np.ndarray | None, budget: SearchBudge
     except Exception as exc:  # EngineError: an unreachable scheduler, refused before any start
         print(f"fwuav hover: {exc}", file=sys.stderr)
         return None
-    try:
+    with pool:  # closed on the way out; a Ctrl-C while it closes is raised then (Engine.__exit__): no orbit written
         print(f"  engine: {pool.describe()}", file=sys.stderr, flush=True)
-        outcome = multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool, t0=t0)
-    except BaseException:
-        pool.close()
-        raise
-    if pool.close():
-        raise KeyboardInterrupt  # it came while the engine closed: still no orbit written
-    return outcome
+        return multistart(problem, starts, pool.n_workers if scheduler else args.workers, budget, pool=pool, t0=t0)
 
 
 def _report(problem: HoverProblem, outcome: SearchOutcome, budget: SearchBudget, args, record: dict, out: Path,
