@@ -31,8 +31,8 @@ from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.scenario import load_scenario, resolve
 from fwuav_sim.topics import topic
 
-from .problem import FORMULATIONS, REFERENCE, W_X
-from .tracking import reference_rows
+from .problem import FORMULATIONS, REFERENCE
+from .tracking import reference_rows, tracking_error
 
 #: The plant's sixth control for each MPC formulation (docs/model.md §8): the simulator flies what the MPC predicts.
 SIXTH_CONTROL = {name: sixth for name, (sixth, _, _) in FORMULATIONS.items()}
@@ -187,8 +187,8 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     X_ref = reference_rows(load_scenario(REFERENCE[variant]), S)
     Xc = BodyState(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"]).to_vector()
     Xu = BodyState(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"]).to_vector()
-    err_c = np.linalg.norm(W_X * (Xc - X_ref[np.arange(len(Xc)) % S]), axis=1)
-    err_u = np.linalg.norm(W_X * (Xu - X_ref[np.arange(len(Xu)) % S]), axis=1)
+    err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref).weighted  # the MPC node's TrackingError, per sample
+    err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref).weighted
     cmds, status = commands_and_status(out / "bag")
     boundaries = []
     for p in range(periods + 1):
