@@ -95,9 +95,10 @@ class MpcNode(Node):
         self.executor_.add_node(self)
 
     def _on_state(self, msg) -> None:
-        self.publish_tracking_error(msg)
+        state = ros_io.body_state_from_message(msg)
+        self.publish_tracking_error(msg, state)
         if msg.substep_index == 0:
-            gap = self.schedule.on_boundary(msg.period_index, msg.time_s, ros_io.body_state_from_message(msg))
+            gap = self.schedule.on_boundary(msg.period_index, msg.time_s, state)
             if gap is not None:
                 print(f"mpc: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
                       + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
@@ -109,12 +110,11 @@ class MpcNode(Node):
         return (f": period {period} was not flown with the command sent for it (it came late: a solve took longer "
                 f"than T / real-time factor) or the simulator's model differs from the MPC's")
 
-    def publish_tracking_error(self, msg) -> None:
-        """The error of this body state against the reference orbit (tracking.tracking_error)."""
+    def publish_tracking_error(self, msg, s: BodyState) -> None:
+        """The error of this body state (msg, as ``s``) against the reference orbit (tracking.tracking_error)."""
         S = int(msg.substeps_per_period) or self.problem.substeps_per_period
         if S not in self.X_ref:
             self.X_ref[S] = reference_rows(self.orbit, S)
-        s = ros_io.body_state_from_message(msg)
         e = tracking_error(s.to_vector(), np.array([msg.substep_index]), self.X_ref[S])
         self.pub_error.publish(ros_io.tracking_error_message(msg, e.position_m[0], e.attitude_rad[0], e.velocity_mps[0],
                                                              e.angular_velocity_radps[0], e.weighted[0]))
