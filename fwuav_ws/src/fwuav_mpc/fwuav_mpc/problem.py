@@ -49,15 +49,20 @@ WEIGHTINGS = ("boundaries", "paper")
 INTERIOR_WEIGHT = 3e-4
 
 
+def check_weighting(weighting: str) -> str:
+    """``weighting`` if it is one of WEIGHTINGS, else ParameterError naming the field and the choices."""
+    if weighting not in WEIGHTINGS:
+        raise ParameterError(f"weighting: must be one of {', '.join(WEIGHTINGS)}, got {weighting!r}")
+    return weighting
+
+
 def knot_weights(n_knots: int, n_s: int = 10, weighting: str = WEIGHTINGS[0]) -> np.ndarray:
     """W_i, i = 1..N_p, normalized to sum 1 (docs/model.md §8, §8.2): 'paper' 10^linspace(-0.5, 1, N_p);
     'boundaries' 1 at the period boundaries (i a multiple of n_s), INTERIOR_WEIGHT elsewhere."""
-    if weighting == "paper":
+    if check_weighting(weighting) == "paper":
         w = 10.0 ** np.linspace(-0.5, 1.0, n_knots)
-    elif weighting == "boundaries":
+    else:  # "boundaries"
         w = np.where(np.arange(1, n_knots + 1) % n_s == 0, 1.0, INTERIOR_WEIGHT)
-    else:
-        raise ParameterError(f"weighting: must be one of {', '.join(WEIGHTINGS)}, got {weighting!r}")
     return w / w.sum()
 
 
@@ -90,8 +95,7 @@ class MpcProblem:
     weighting: str = WEIGHTINGS[0]
 
     def __post_init__(self) -> None:
-        if self.weighting not in WEIGHTINGS:
-            raise ParameterError(f"weighting: must be one of {', '.join(WEIGHTINGS)}, got {self.weighting!r}")
+        check_weighting(self.weighting)
         if self.formulation not in FORMULATIONS:
             raise ParameterError(f"formulation: must be one of {', '.join(FORMULATIONS)}, got {self.formulation!r}")
         _, bound, step = FORMULATIONS[self.formulation]
