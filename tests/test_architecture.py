@@ -53,59 +53,155 @@ def _imports(path: Path) -> set[str]:
     return out
 
 
-def _sim_layer(dotted: str) -> str:
-    parts = dotted.split(".")
-    sub = parts[1] if len(parts) > 1 else ""
-    return sub if sub in ("model", "studies", "ros", "verb") else "core"
+#: Each package's layers, bottom to top; a module may import only its own layer or those below, and
+#: only the layers of the other package that the table allows (fwuav_mpc builds on fwuav_sim).
+LAYERS = {"fwuav_sim": ["model", "core", "studies", "ros", "verb"],
+          "fwuav_mpc": ["control", "studies", "ros", "verb"]}
+#: The fwuav_sim layers that each fwuav_mpc layer may use: the controller core only the flight model
+#: and the core (session, scenario), the studies also fwuav_sim's studies, the ROS layer its ROS layer.
+MPC_USES_SIM = {"control": {"model", "core"}, "studies": {"model", "core", "studies"},
+                "ros": {"model", "core", "studies", "ros"}, "verb": set(LAYERS["fwuav_sim"])}
+#: The layers in which rclpy and the message packages may be imported.
+ROS_LAYERS = {"ros"}
+
+
+def _layer(dotted: str) -> str:
+    """The layer of a module of either package ('fwuav_sim.scenario' -> 'core')."""
+    package, *parts = dotted.split(".")
+    sub = parts[0] if parts else ""
+    if package == "fwuav_sim":
+        return sub if sub in ("model", "studies", "ros", "verb") else "core"
+    if sub not in LAYERS["fwuav_mpc"]:
+        raise ValueError(f"{dotted}: every fwuav_mpc module belongs to one of {LAYERS['fwuav_mpc']}")
+    return sub
 
 
 def _rel(p: Path) -> str:
     return str(p.relative_to(ROOT))
 
 
-@pytest.mark.parametrize("path", _modules("fwuav_sim"), ids=_rel)
-def test_fwuav_sim_imports_ros_only_in_ros(path):
-    ros = sorted(m for m in _imports(path) if ROS_MODULES.match(m))
-    if _sim_layer(_dotted(path)) == "ros":
-        return
-    assert not ros, f"{_rel(path)} imports {ros}: ROS belongs in fwuav_sim/ros/"
+def _all_modules() -> list[Path]:
+    return _modules("fwuav_sim") + _modules("fwuav_mpc")
 
 
-def _ros_users() -> set[str]:
-    """fwuav_sim modules that import ROS themselves (the nodes, the runtime, the message conversions)."""
-    return {_dotted(p) for p in _modules("fwuav_sim") if any(ROS_MODULES.match(m) for m in _imports(p))}
+def _ros_users() -> list[Path]:
+    """The modules that import rclpy or a message package themselves."""
+    return [p for p in _all_modules() if any(ROS_MODULES.match(m) for m in _imports(p))]
 
 
-@pytest.mark.parametrize("path", _modules("fwuav_mpc"), ids=_rel)
-def test_fwuav_mpc_imports_ros_only_in_the_node(path):
-    users = _ros_users()
-    ros = sorted(m for m in _imports(path) if ROS_MODULES.match(m) or m in users)
-    if path.name == "mpc_node.py":
-        assert ros, "mpc_node.py is the MPC's ROS adapter"
-        return
-    assert not ros, f"{_rel(path)} imports {ros}: only mpc_node.py may use ROS"
+def _outside_ros() -> list[Path]:
+    return [p for p in _all_modules() if _dotted(p).count(".") == 0 or _layer(_dotted(p)) not in ROS_LAYERS]
 
 
-@pytest.mark.parametrize("path", _modules("fwuav_sim"), ids=_rel)
-def test_nothing_in_fwuav_sim_imports_upward(path):
-    layer = SIM_LAYERS.index(_sim_layer(_dotted(path)))
-    upward = sorted(m for m in _imports(path)
-                    if m.startswith("fwuav_mpc") or (m.startswith("fwuav_sim.")
-                                                     and SIM_LAYERS.index(_sim_layer(m)) > layer))
-    assert not upward, f"{_rel(path)} (layer {SIM_LAYERS[layer]}) imports {upward}"
+@pytest.mark.parametrize("path", _outside_ros(), ids=_rel)
+def test_ros_is_imported_only_in_the_ros_layers(path):
+    """rclpy and the messages only in fwuav_sim/ros/ and fwuav_mpc/ros/. Below them (model, core,
+    control, studies) not even through a module that imports them (fwuav_sim.ros.messages); a verb,
+    above them, starts a node by importing it inside its main."""
+    users = {_dotted(p) for p in _ros_users()}
+    dotted = _dotted(path)
+    verb = dotted.count(".") > 0 and _layer(dotted) == "verb"
+    ros = sorted(m for m in _imports(path) if ROS_MODULES.match(m) or (m in users and not verb))
+    assert not ros, f"{_rel(path)} imports {ros}: ROS belongs in a ros/ folder"
+
+
+def test_the_ros_users_are_the_nodes_and_their_adapters():
+    """The check above sees the modules that really import ROS (it fails if it misses them)."""
+    users = {_dotted(p) for p in _ros_users()}
+    assert {"fwuav_sim.ros.sim_node", "fwuav_sim.ros.messages", "fwuav_mpc.ros.mpc_node"} <= users
+
+
+def _upward(path: Path) -> list[str]:
+    """The modules ``path`` imports from a layer above its own (or not allowed to it)."""
+    here = _dotted(path)
+    package = here.split(".")[0]
+    layer = LAYERS[package].index(_layer(here)) if here.count(".") else len(LAYERS[package]) - 1
+    out = []
+    for m in _imports(path):
+        other = m.split(".")[0]
+        if other not in PACKAGES or m.count(".") == 0:
+            continue
+        if other == package and LAYERS[package].index(_layer(m)) > layer:
+            out.append(m)
+        elif other != package and (package == "fwuav_sim"
+                                   or _layer(m) not in MPC_USES_SIM[LAYERS[package][layer]]):
+            out.append(m)
+    return sorted(out)
+
+
+@pytest.mark.parametrize("path", [p for p in _all_modules() if _dotted(p).count(".")], ids=_rel)
+def test_nothing_imports_upward(path):
+    upward = _upward(path)
+    assert not upward, f"{_rel(path)} (layer {_layer(_dotted(path))}) imports {upward}"
 
 
 def test_the_layer_check_can_fail():
-    """The checker sees a function-level import of a higher layer (how the old bench hid one)."""
-    assert _sim_layer("fwuav_sim.ros.launch") == "ros" and _sim_layer("fwuav_sim.scenario") == "core"
+    """The checker sees a function-level import of a higher layer (how the old bench hid one), and
+    classifies the layers of both packages."""
+    assert _layer("fwuav_sim.ros.launch") == "ros" and _layer("fwuav_sim.scenario") == "core"
+    assert _layer("fwuav_mpc.control.solver") == "control"
     assert "fwuav_sim.ros.bench_node" in _imports(PACKAGES["fwuav_mpc"] / "verb" / "bench.py")
+    assert _upward(PACKAGES["fwuav_mpc"] / "ros" / "demo.py") == []
+    with pytest.raises(ValueError):
+        _layer("fwuav_mpc.campaign")
 
 
-@pytest.mark.parametrize("path", _modules("fwuav_sim") + _modules("fwuav_mpc"), ids=_rel)
+def _graph() -> dict[str, set[str]]:
+    """Module -> the package modules it imports (anywhere in the file, so a function-level import
+    that closes a cycle counts)."""
+    names = {_dotted(p) for p in _all_modules()}
+    return {_dotted(p): {m for m in _imports(p) if m in names and m != _dotted(p)} for p in _all_modules()}
+
+
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """Every strongly connected component of more than one module (Tarjan)."""
+    index, low, stack, on, out = {}, {}, [], set(), []
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_cycle():
+    """No two modules import each other, directly or through others (a package's __init__ that
+    imports nothing is not an edge)."""
+    assert _cycles(_graph()) == []
+
+
+def test_the_cycle_check_can_fail():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert _cycles({"a": {"b"}, "b": set()}) == []
+
+
+def _verbs() -> list[Path]:
+    return [p for p in _all_modules() if "verb" in p.relative_to(SRC).parts and p.name != "__init__.py"]
+
+
+@pytest.mark.parametrize("path", _verbs(), ids=_rel)
 def test_verbs_import_only_the_standard_library_at_the_top(path):
     """./fwuav --help works before the environment exists: a verb's top level is stdlib only."""
-    if "verb" not in path.parts:
-        return
     tree = ast.parse(path.read_text())
     top = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
     names = [a.name for n in top if isinstance(n, ast.Import) for a in n.names]
@@ -113,6 +209,31 @@ def test_verbs_import_only_the_standard_library_at_the_top(path):
     third_party = [m for m in names if m.split(".")[0] not in sys.stdlib_module_names
                    and m not in ("__future__", "fwuav_sim.verb")]
     assert not third_party, f"{_rel(path)} imports {third_party} at the top"
+
+
+def test_the_controller_core_runs_without_ros():
+    """fwuav_mpc.control, as fwuav_sim.model, imports and solves with no ROS on the path: a fresh
+    interpreter in which importing rclpy fails, one Gauss-Newton iteration from the paper's state."""
+    code = (
+        "import sys\n"
+        "class NoRos:\n"
+        "    def find_spec(self, name, path=None, target=None):\n"
+        "        if name.split('.')[0] in ('rclpy', 'rcl_interfaces', 'builtin_interfaces', 'fwuav_msgs'):\n"
+        "            raise ImportError('no ROS here: ' + name)\n"
+        "sys.meta_path.insert(0, NoRos())\n"
+        "from fwuav_sim.scenario import load_scenario\n"
+        "from fwuav_mpc.control.problem import REFERENCE, problem_from\n"
+        "from fwuav_mpc.control.solver import MpcSolver, SolverOptions\n"
+        "pb = problem_from(load_scenario(REFERENCE['paper']))\n"
+        "r = MpcSolver(pb, SolverOptions(max_iterations=1, max_jacobians=1, extra_starts=0))"
+        ".solve(load_scenario('paper_initial').state0, 0.0)\n"
+        "assert r.cost < r.cost_at_zero, (r.cost, r.cost_at_zero)\n"
+        "assert not [m for m in sys.modules if m.split('.')[0] in ('rclpy', 'fwuav_msgs')]\n"
+        "print('ok', r.cost_at_zero, r.cost)\n")
+    env = {**__import__("os").environ,
+           "PYTHONPATH": f"{SRC / 'fwuav_sim'}:{SRC / 'fwuav_mpc'}"}
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 0 and r.stdout.startswith("ok"), r.stdout + r.stderr
 
 
 # -- citations of docs/model.md --------------------------------------------------------------------

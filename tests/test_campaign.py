@@ -34,7 +34,7 @@ def comparable(path: Path) -> dict:
     """Every column but the wall-clock ones; floats as repr (exact: bit-for-bit, NaN equal to NaN)."""
     import pyarrow.parquet as pq
 
-    from fwuav_mpc.campaign import WALL_COLUMNS
+    from fwuav_mpc.studies.campaign import WALL_COLUMNS
 
     table = pq.read_table(path)
     out = {}
@@ -55,7 +55,7 @@ def fly_run_in_a_fresh_process(campaign_json: Path, run_id: int, tmp: Path) -> d
 
     out = tmp / f"row-{run_id}.parquet"
     code = ("import json\nimport pyarrow as pa\nimport pyarrow.parquet as pq\n"
-            "from fwuav_mpc.campaign import CampaignConfig, fly_run, schema\n"
+            "from fwuav_mpc.studies.campaign import CampaignConfig, fly_run, schema\n"
             f"cfg = CampaignConfig.from_json(json.loads(open({str(campaign_json)!r}).read())['config'])\n"
             f"pq.write_table(pa.Table.from_pylist([fly_run((cfg, {run_id}))], schema=schema(cfg)), {str(out)!r})\n")
     subprocess.run([sys.executable, "-c", code], check=True, timeout=300)
@@ -80,7 +80,7 @@ def reference(tmp_path_factory) -> Path:
 def test_embedded_campaign_writes_table_summary_and_figures(reference, tmp_path):
     import pyarrow.parquet as pq
 
-    from fwuav_mpc.campaign import PERTURBATION_COLUMNS
+    from fwuav_mpc.studies.campaign import PERTURBATION_COLUMNS
 
     table = pq.read_table(reference / "runs.parquet")
     rows = table.to_pylist()
@@ -114,7 +114,7 @@ def test_embedded_campaign_writes_table_summary_and_figures(reference, tmp_path)
 
 
 def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
-    from fwuav_mpc.campaign import CampaignConfig, schema
+    from fwuav_mpc.studies.campaign import CampaignConfig, schema
 
     out = tmp_path / "one"
     run = campaign([*OPEN, "--workers", "1"], out)
@@ -275,7 +275,7 @@ def test_short_mpc_campaign(tmp_path):
 
 def exact(row: dict) -> dict:
     """A row without its wall-clock columns, floats as repr (bit-for-bit, NaN equal to NaN)."""
-    from fwuav_mpc.campaign import WALL_COLUMNS
+    from fwuav_mpc.studies.campaign import WALL_COLUMNS
 
     return {k: repr(v) for k, v in row.items() if k not in WALL_COLUMNS}
 
@@ -286,8 +286,8 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     --weighting says (a table must not mix two controllers). The recorded solver is what is flown."""
     import dataclasses
 
-    from fwuav_mpc.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _reference, check_dir, make_config
-    from fwuav_mpc.mpc import SolverOptions
+    from fwuav_mpc.studies.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _reference, check_dir, make_config
+    from fwuav_mpc.control.solver import SolverOptions
 
     cfg = make_config("small", periods=3)
     assert cfg.weighting == "boundaries"

@@ -1,4 +1,4 @@
-"""./fwuav demo end to end (one period, a small work budget): the output directory the README
+"""./fwuav demo end to end (one period, a small work budget): the output directory docs/demo.md
 lists, the summary it prints, strict JSON, an honest exit code; bad arguments refused up front."""
 from __future__ import annotations
 
@@ -127,7 +127,7 @@ def test_the_authors_formulation_flies_the_plant_it_predicts(tmp_path, ros_env):
 
 
 def test_outcome_rules():
-    from fwuav_mpc.demo import outcome
+    from fwuav_mpc.ros.demo import outcome
 
     class Cmd:
         def __init__(self, p, delta):
@@ -150,9 +150,9 @@ def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_ti
     simulator runs free after the first command, every period flies its own command (flown again
     offline from the recorded states), and the boundary errors are those of the in-process lock-step
     loop with the same solver settings."""
-    from fwuav_mpc.bench import closed_loop
-    from fwuav_mpc.mpc import SolverOptions
-    from fwuav_mpc.problem import problem_from
+    from fwuav_mpc.studies.bench import closed_loop
+    from fwuav_mpc.control.solver import SolverOptions
+    from fwuav_mpc.control.problem import problem_from
     from fwuav_sim.scenario import load_scenario
 
     out = tmp_path / "run"

@@ -23,7 +23,7 @@ def closed_loop(tmp_path_factory, ros_env):
     tmp = tmp_path_factory.mktemp("closed_loop")
     bag = tmp / "bag"
     rec = Proc.node("rec", "fwuav_sim.ros.record_node", {"output": str(bag)}, ros_env, tmp)
-    mpc = Proc.node("mpc", "fwuav_mpc.mpc_node", {"periods": 1, "max_iterations": 3, "max_jacobians": 1},
+    mpc = Proc.node("mpc", "fwuav_mpc.ros.mpc_node", {"periods": 1, "max_iterations": 3, "max_jacobians": 1},
                     ros_env, tmp)
     sim = None
     try:
@@ -78,7 +78,7 @@ def test_ahead_a_boundary_off_its_prediction_is_reported(tmp_path, ros_env):
     from pathlib import Path
 
     helpers = Path(__file__).resolve().parent / "helpers"
-    mpc = Proc.node("mpc_ahead", "fwuav_mpc.mpc_node", {"periods": 2, "ahead": True, "max_iterations": 2,
+    mpc = Proc.node("mpc_ahead", "fwuav_mpc.ros.mpc_node", {"periods": 2, "ahead": True, "max_iterations": 2,
                                                         "max_jacobians": 1, "extra_starts": 0}, ros_env, tmp_path)
     plant = None
     try:

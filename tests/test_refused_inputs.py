@@ -1,4 +1,4 @@
-"""What a careless user meets: every refused input class of the README's table ("Refused input"),
+"""What a careless user meets: every refused input class of the table in docs/refused-input.md,
 as the user gives it (./fwuav's command line, the node executables, params files, scenario files).
 
 Each case asserts the exit status 2, a message naming the field and what it accepts, no traceback
@@ -50,7 +50,7 @@ def node(module: str, *ros_args) -> list[str]:
 
 
 SIM, REC, REPLAY, MPC = "fwuav_sim.ros.sim_node", "fwuav_sim.ros.record_node", "fwuav_sim.ros.replay_node", \
-    "fwuav_mpc.mpc_node"
+    "fwuav_mpc.ros.mpc_node"
 
 # id -> (argv(tmp), message regex, paths (relative to tmp) that must not exist afterwards)
 SCENARIO = {

@@ -20,5 +20,5 @@ setup(
     description="Model-predictive controller of the fwuav flapping-wing UAV.",
     license="BSD-3-Clause",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["mpc_node = fwuav_mpc.mpc_node:main"]},
+    entry_points={"console_scripts": ["mpc_node = fwuav_mpc.ros.mpc_node:main"]},
 )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from fwuav_mpc.problem import problem_from
+from fwuav_mpc.control.problem import problem_from
 from fwuav_sim.scenario import load_scenario
 
 

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import pytest
 
-from fwuav_mpc.bench import closed_loop
-from fwuav_mpc.mpc import SolverOptions
-from fwuav_mpc.problem import problem_from
+from fwuav_mpc.studies.bench import closed_loop
+from fwuav_mpc.control.solver import SolverOptions
+from fwuav_mpc.control.problem import problem_from
 
 FLOOR_3T, FLOOR_6T = 0.023, 0.015
 

@@ -9,8 +9,8 @@ import sys
 import numpy as np
 import pytest
 
-from fwuav_mpc.mpc import MpcSolver, SolverOptions
-from fwuav_mpc.problem import first_period_knots, problem_from, shifted, weighted_error
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions
+from fwuav_mpc.control.problem import first_period_knots, problem_from, shifted, weighted_error
 from fwuav_sim.scenario import load_scenario
 from fwuav_sim.session import Session, SimSettings
 

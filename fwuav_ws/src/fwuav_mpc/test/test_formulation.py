@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from fwuav_mpc.bench import closed_loop
-from fwuav_mpc.mpc import MpcSolver, SolverOptions, box_qp, ineq_qp, jacobian
-from fwuav_mpc.problem import knot_states, knots_of, problem_from, weighted_error
+from fwuav_mpc.studies.bench import closed_loop
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions, box_qp, ineq_qp, jacobian
+from fwuav_mpc.control.problem import knot_states, knots_of, problem_from, weighted_error
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.scenario import load_scenario
 from fwuav_sim.session import Session, SimSettings
@@ -114,7 +114,7 @@ def test_the_command_line_names_the_same_formulations_and_weightings():
     """The verbs spell the names out (their parsers run before the workspace is built)."""
     import argparse
 
-    from fwuav_mpc.problem import FORMULATIONS, WEIGHTINGS
+    from fwuav_mpc.control.problem import FORMULATIONS, WEIGHTINGS
     from fwuav_mpc.verb import bench, demo
 
     assert demo.FORMULATIONS == tuple(FORMULATIONS) and demo.WEIGHTINGS == WEIGHTINGS

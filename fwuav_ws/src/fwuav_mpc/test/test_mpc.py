@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fwuav_mpc.mpc import MpcSolver, SolverOptions, box_qp, broyden, jacobian, step_weights
-from fwuav_mpc.problem import (INTERIOR_WEIGHT, W_X, cost, first_period_knots, knot_states, knot_weights, knots_of,
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions, box_qp, broyden, jacobian, step_weights
+from fwuav_mpc.control.problem import (INTERIOR_WEIGHT, W_X, cost, first_period_knots, knot_states, knot_weights, knots_of,
                                problem_from, residuals, shifted, weighted_error)
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fwuav_mpc.schedule import PREDICTION_TOL, AnswerSchedule
+from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState

@@ -3,7 +3,7 @@
 The ROS adapters (``ros/messages.py``) turn these into message classes and ``QoSProfile``s; the
 no-ROS readers of a bag (figures, demo summary, benchmarks, Foxglove layout) use the names from here.
 
-QoS (see README "Topics and QoS"):
+QoS (see docs/nodes.md, "Topics and QoS"):
 - state streams (body state, odometry, wing state, diagnostics, tracking error, /clock): reliable, volatile,
   keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind loses nothing;
 - command, controller status, markers: reliable, transient-local, keep-last 1, so no command is

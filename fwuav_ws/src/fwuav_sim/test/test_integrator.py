@@ -63,7 +63,7 @@ def test_observed_order_on_flight_model(hover_abdomen):
 def test_quasi_steady_lift_is_discontinuous():
     """Why the order test runs with aerodynamics off: the quasi-steady lift of docs/model.md §4 jumps
     where U_1 U_3 changes sign (C_L(0) and C_L(90 deg) are not zero), so with the aerodynamics on
-    the global order drops below 4 whatever the integrator (README, 'Integrator order')."""
+    the global order drops below 4 whatever the integrator (docs/flight-model.md, 'Integrator order')."""
     from fwuav_sim.model.aerodynamics import lift_coefficient
 
     assert abs(lift_coefficient(np.array(0.0))) > 0.02

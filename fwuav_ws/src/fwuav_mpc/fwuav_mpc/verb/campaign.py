@@ -41,7 +41,7 @@ def main(args: argparse.Namespace) -> int:
     import sys
     from pathlib import Path
 
-    from fwuav_mpc.campaign import CampaignError, check_dir, make_config, prepare_dir, run_campaign
+    from fwuav_mpc.studies.campaign import CampaignError, check_dir, make_config, prepare_dir, run_campaign
     from fwuav_sim.engine import Engine, EngineError, check_address
 
     engine = None

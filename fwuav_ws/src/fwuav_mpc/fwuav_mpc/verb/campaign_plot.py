@@ -21,8 +21,8 @@ def main(args: argparse.Namespace) -> int:
     if not path.is_file():
         print(f"fwuav campaign-plot: {path}: no such table (expected DIR/runs.parquet)", file=sys.stderr)
         return 2
-    from fwuav_mpc.campaign import read_table
-    from fwuav_mpc.campaign_figures import FIGURES, write_outputs
+    from fwuav_mpc.studies.campaign import read_table
+    from fwuav_mpc.studies.campaign_figures import FIGURES, write_outputs
 
     out = Path(args.output) if args.output else path.parent
     table = read_table(path)

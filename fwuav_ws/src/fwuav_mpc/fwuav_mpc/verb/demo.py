@@ -66,6 +66,6 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from fwuav_mpc.demo import main as run
+    from fwuav_mpc.ros.demo import main as run
 
     return run(args)

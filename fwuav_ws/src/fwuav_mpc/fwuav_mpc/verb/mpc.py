@@ -21,7 +21,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def main(args: argparse.Namespace) -> int:
-    from fwuav_mpc import mpc_node
+    from fwuav_mpc.ros import mpc_node
 
     return run_node(mpc_node.main, "mpc_node", args, {"time_budget_s": args.time_budget, "periods": args.periods,
                                                          "max_iterations": args.max_iterations,

@@ -247,8 +247,8 @@ def refinement_check(model: FlightModel, kin: FlappingKinematics, state0: BodySt
 
 
 def feasibility_statement() -> str:
-    """The test of "found" in words, with its tolerances: the progress line, the result and the
-    README use this one test (StartResult.orbit; docs/model.md §7)."""
+    """The test of "found" in words, with its tolerances: the progress line, the result and
+    docs/hover-orbits.md use this one test (StartResult.orbit; docs/model.md §7)."""
     return (f"found = genuine orbit: bounds and inequalities held, scaled periodicity violation < {ORBIT_TOL:g}, "
             f"one-period residuals |dx| < {ORBIT_X_M:g} m, |dx_dot| < {ORBIT_X_DOT_MPS:g} m/s, |dOmega| < 1e-3 rad/s, "
             f"and at {'/'.join(f'{k}x' for k in REFINE_FACTORS)} substeps |dx| <= {CLOSE_X_M:g} m, "

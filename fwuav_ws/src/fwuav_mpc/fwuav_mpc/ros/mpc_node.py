@@ -1,7 +1,7 @@
 """``ros2 run fwuav_mpc mpc_node`` / ``./fwuav mpc``: the model-predictive controller as a node.
 
 Wiring only: at each period boundary of the body state (substep 0) it solves the MPC problem
-(problem.py, mpc.py) from that state, warm-started with the previous solution shifted by one
+(control/problem.py, control/solver.py) from that state, warm-started with the previous solution shifted by one
 period, and publishes the first period as a WingKinematicsCommand and a ControllerStatus. A failed
 or over-budget solve still answers, with the best iterate or Delta = 0, and says so in the status.
 The status message ends with the solve time as a multiple of the flapping period ("solve 0.9 s =
@@ -31,10 +31,10 @@ from fwuav_sim.model.state import BodyState
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
 
-from .mpc import MpcSolver, SolverOptions
-from .problem import first_period_knots, problem_from, shifted
-from .schedule import PREDICTION_TOL, AnswerSchedule
-from .tracking import reference_rows, tracking_error
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions
+from fwuav_mpc.control.problem import first_period_knots, problem_from, shifted
+from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
+from fwuav_mpc.control.tracking import reference_rows, tracking_error
 
 PARAMS = [
     Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),

@@ -12,7 +12,7 @@ import numpy as np
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.scenario import Scenario
 
-from .problem import W_X
+from fwuav_mpc.control.problem import W_X
 
 
 def reference_rows(orbit: Scenario, substeps_per_period: int) -> np.ndarray:

@@ -28,7 +28,7 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.model.simulate import simulate
 
-from .problem import MpcProblem, cost, knot_states, knots_of, residuals
+from fwuav_mpc.control.problem import MpcProblem, cost, knot_states, knots_of, residuals
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ class SolverOptions:
     The defaults (2 Jacobians, 2 extra starts, mu = 1e-3, 'boundaries' weighting of problem.py) are the
     cheapest setting measured that stays below the issue-#11 errors (0.023 at 3T, 0.015 at 6T from the
     paper's initial state) under every refinement tried: 100, 200, 400 substeps per period, difference
-    steps 3e-5, 1e-4, 3e-4 rad, four seeds, both formulations (docs/model.md §8.2, README).
+    steps 3e-5, 1e-4, 3e-4 rad, four seeds, both formulations (docs/model.md §8.2, docs/mpc.md).
 
     fd_step_rad is also a smoothing scale. The lift of docs/model.md §4 jumps where U1 U3 changes sign,
     so J(z) is rugged at small scales: a 1e-5 rad forward difference sometimes straddles a jump

@@ -31,8 +31,8 @@ from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.scenario import load_scenario, resolve
 from fwuav_sim.topics import topic
 
-from .problem import FORMULATIONS, REFERENCE
-from .tracking import reference_rows, tracking_error
+from fwuav_mpc.control.problem import FORMULATIONS, REFERENCE
+from fwuav_mpc.control.tracking import reference_rows, tracking_error
 
 #: The plant's sixth control for each MPC formulation (docs/model.md §8): the simulator flies what the MPC predicts.
 SIXTH_CONTROL = {name: sixth for name, (sixth, _, _) in FORMULATIONS.items()}
@@ -67,7 +67,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     logs.mkdir(parents=True)
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
     free = real_time_factor > 0
-    mpc = NodeProcess("fwuav_mpc.mpc_node", {"periods": periods, "reference": REFERENCE[variant], "variant": variant,
+    mpc = NodeProcess("fwuav_mpc.ros.mpc_node", {"periods": periods, "reference": REFERENCE[variant], "variant": variant,
                                              "ahead": free, **mpc_params}, env, logs / "mpc.log")
     procs = [rec, mpc]
     try:
@@ -238,7 +238,7 @@ def main(args) -> int:
     scenario = demo_scenario(out, variant, periods)
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
     wall = time.perf_counter() - t0
-    write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (README)
+    write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
     flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"))
@@ -264,7 +264,7 @@ def main(args) -> int:
         "error_uncontrolled_max": finite(np.nanmax(flight.err_u)) if len(flight.err_u) else None,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
-    from .figures import figure_fig4
+    from fwuav_mpc.studies.figures import figure_fig4
 
     figs = figure_fig4(out, flight.ctrl, flight.err_c, flight.free_rows, flight.err_u, flight.X_ref, flight.cmds,
                        flight.S)

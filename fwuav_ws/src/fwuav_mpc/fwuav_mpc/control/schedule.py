@@ -23,7 +23,7 @@ from fwuav_sim.model.kinematics import N_DELTA
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 
-from .problem import MpcProblem, predict_boundary
+from fwuav_mpc.control.problem import MpcProblem, predict_boundary
 
 #: A measured boundary farther than this from its prediction (weighted, as the MPC cost) was not flown
 #: as predicted: its period's command came late, or the simulator's model differs from the MPC's.

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .campaign import OUTCOMES, strict_json, summarize
+from fwuav_mpc.studies.campaign_summary import OUTCOMES, strict_json, summarize
 
 FIGURES = ("error_vs_period.png", "stabilised_vs_scale.png", "initial_vs_final.png")
 

@@ -7,7 +7,7 @@ uniform in [-1, 1], normalised, times a magnitude uniform in [0, 1], times the b
 the run's scale; the attitude as R_d exp(dtheta^). The random stream of a run derives from
 (seed, run id) only (numpy SeedSequence), so the table does not depend on the number of workers
 or on the order runs finish. Then it flies ``periods`` periods with the MPC (in process: Session +
-MpcSolver, the loop of bench.py) or open loop (Delta = 0), recording the weighted error
+MpcSolver, the loop of studies/bench.py) or open loop (Delta = 0), recording the weighted error
 ||W_x o (X - X_d)|| at every period boundary.
 
 The MPC solver's budget is work (iterations ``mpc_iterations`` and its default difference-Jacobian
@@ -26,15 +26,13 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_sim.outputs import finite
-
-from .problem import REFERENCE, WEIGHTINGS
+from fwuav_mpc.control.problem import REFERENCE, WEIGHTINGS
+from fwuav_mpc.studies.campaign_figures import write_outputs
 
 CONTROLLERS = ("mpc", "open-loop")
 BLOCKS = ("x", "theta", "x_dot", "Omega")
 PERTURBATION_COLUMNS = [f"d{b}_{i}" for b in BLOCKS for i in range(3)]
 WALL_COLUMNS = ("solve_time_median_s", "solve_time_max_s")  #: wall-clock measurements: not compared
-OUTCOMES = ("stabilised", "not_stabilised", "left_envelope")
 TABLE, PARTS, CONFIG = "runs.parquet", "parts", "campaign.json"
 #: The MPC study's per-block sizes: 0.025 m, 0.25 rad, 0.1 m/s, 1 rad/s.
 MPC_STUDY_BLOCKS = (0.025, 0.25, 0.1, 1.0)
@@ -101,7 +99,7 @@ def solver_settings(controller: str, mpc_iterations: int) -> str:
     with ``mpc_iterations`` and a wall-clock cap so large that it never binds (HUGE_BUDGET_S)."""
     if controller != "mpc":
         return ""
-    from .mpc import SolverOptions
+    from fwuav_mpc.control.solver import SolverOptions
 
     return json.dumps(asdict(SolverOptions(max_iterations=mpc_iterations, time_budget_s=HUGE_BUDGET_S)),
                       sort_keys=True)
@@ -182,8 +180,8 @@ def _reference(variant: str, weighting: str, mpc_solver: str):
     if key not in _CACHE:
         from fwuav_sim.scenario import load_scenario
 
-        from .mpc import MpcSolver, SolverOptions
-        from .problem import problem_from
+        from fwuav_mpc.control.solver import MpcSolver, SolverOptions
+        from fwuav_mpc.control.problem import problem_from
 
         orbit = load_scenario(REFERENCE[variant])
         problem = problem_from(orbit, weighting=weighting)
@@ -197,7 +195,7 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     """One run: the table row (a dict of plain Python values). Pure in (config, run id)."""
     from fwuav_sim.session import Session, SimSettings
 
-    from .problem import first_period_knots, shifted, weighted_error
+    from fwuav_mpc.control.problem import first_period_knots, shifted, weighted_error
 
     cfg, run_id = item
     orbit, problem, solver = _reference(cfg.variant, cfg.weighting, cfg.mpc_solver)
@@ -382,8 +380,6 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
               "periods": cfg.periods, "loadavg_start": load0, "loadavg_end": _loadavg(), "cpu_count": os.cpu_count(),
               "worker_rss_mb": sorted(memory.values())}
     (out / "timing.json").write_text(json.dumps(timing, indent=2) + "\n")
-    from .campaign_figures import write_outputs
-
     write_outputs(read_table(out), out)
     rate = f"{timing['runs_per_min']:.2f} runs/min" if timing["runs_per_min"] else "no runs flown"
     print(f"fwuav campaign: {n} runs in {out / TABLE}; this session {flown} in {wall:.0f} s ({rate}); "
@@ -393,82 +389,3 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
               f"Rerun to retry them:\n  {resume_hint}", file=sys.stderr)
         return 1
     return 0
-
-
-# -- the summary (from the table alone) ---------------------------------------------------------------------
-
-def summarize(table, bound_from: int = 10) -> dict:
-    """summary.json (README "Robustness campaign"): per scale the outcome fractions and the error per
-    boundary (median, 10 % and 90 % quantiles over the runs still inside the envelope there), and
-    the ultimate bound and decay rate:
-
-    ultimate bound b = max of e_k over k >= bound_from, over the runs with e_0 < 1 that stayed in the
-    envelope (those that left are counted apart). Decay rate lambda = min over the runs with
-    e_0 > b that stayed in the envelope, and over their boundaries k >= 1 up to and including the
-    first with e_k <= b, of (ln e_0 - ln e_k) / k: every such run satisfies e_k <= e_0 exp(-lambda k)
-    until it reaches the bound.
-    """
-    cols = table.to_pydict()
-    n = table.num_rows
-    E = np.array(cols["error"], dtype=float).reshape(n, -1) if n else np.zeros((0, 1))
-    periods = E.shape[1] - 1
-    scales = np.array(cols["scale"], dtype=float)
-    outcome = np.array(cols["outcome"], dtype=object)
-    per_scale = []
-    for s in sorted(set(scales.tolist())):
-        m = scales == s
-        Es = E[m]
-        band = []
-        for k in range(periods + 1):
-            v = Es[:, k][np.isfinite(Es[:, k])]
-            band.append({"period": k, "runs": int(v.size),
-                         "median": finite(np.median(v)) if v.size else None,
-                         "p10": finite(np.quantile(v, 0.1)) if v.size else None,
-                         "p90": finite(np.quantile(v, 0.9)) if v.size else None})
-        per_scale.append({"scale": float(s), "runs": int(m.sum()),
-                          **{f"fraction_{o}": float(np.mean(outcome[m] == o)) for o in OUTCOMES},
-                          "error_by_period": band})
-    left = outcome == "left_envelope"
-    bound = {"from_period": bound_from, "value": None, "runs": 0, "left_envelope_excluded": 0, "note": None}
-    decay = {"value": None, "runs": 0, "note": None}
-    if periods < bound_from:
-        bound["note"] = f"needs at least {bound_from} periods; the table has {periods}"
-        decay["note"] = "needs the ultimate bound"
-    else:
-        start_low = E[:, 0] < 1.0
-        ok = start_low & ~left
-        bound.update(runs=int(ok.sum()), left_envelope_excluded=int((start_low & left).sum()))
-        if ok.any():
-            b = float(np.max(E[ok, bound_from:]))
-            bound["value"] = b
-            rates = []
-            for e in E[(E[:, 0] > b) & ~left]:
-                for k in range(1, periods + 1):
-                    rates.append((math.log(e[0]) - math.log(e[k])) / k)
-                    if e[k] <= b:
-                        break
-            decay["runs"] = int(((E[:, 0] > b) & ~left).sum())
-            if rates:
-                decay["value"] = float(min(rates))
-            else:
-                decay["note"] = "no run inside the envelope started above the bound"
-        else:
-            bound["note"] = "no run started below 1 and stayed in the envelope"
-            decay["note"] = "needs the ultimate bound"
-    meta = (table.schema.metadata or {}).get(b"fwuav.campaign")
-    return {"runs": n, "periods": periods, "campaign": json.loads(meta) if meta else None,
-            "fraction": {o: float(np.mean(outcome == o)) if n else None for o in OUTCOMES},
-            "per_scale": per_scale, "ultimate_bound": bound, "decay_rate_per_period": decay}
-
-
-def strict_json(obj) -> str:
-    """JSON with NaN/inf as null; refuses anything else non-standard."""
-    def clean(o):
-        if isinstance(o, float):
-            return finite(o)
-        if isinstance(o, dict):
-            return {k: clean(v) for k, v in o.items()}
-        if isinstance(o, (list, tuple)):
-            return [clean(v) for v in o]
-        return o
-    return json.dumps(clean(obj), indent=2, allow_nan=False) + "\n"

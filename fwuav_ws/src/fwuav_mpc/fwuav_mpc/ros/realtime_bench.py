@@ -1,0 +1,55 @@
+"""``./fwuav bench`` (section realtime): the free-running closed loop over DDS, recorder + MPC node +
+simulator as processes (demo.fly_closed_loop), at several real-time factors. A measurement, not a
+test."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from fwuav_sim.benchmark import load_average
+
+
+def _load() -> str:
+    return load_average() or "?"
+
+
+def realtime_section(args) -> dict:
+    """The free-running closed loop over DDS (recorder, MPC ahead, simulator; demo.fly_closed_loop) at
+    each real-time factor of ``--rt-factors``: the loop holds at a factor when the demo would call the
+    flight stabilised (demo.outcome: every period flew its own command, demo.not_flown_as_commanded,
+    and the error at the last boundary is below the initial one). Solve times depend on the machine
+    and its load, so this is a measurement."""
+    import tempfile
+
+    from fwuav_mpc.ros import demo
+
+    periods = int(getattr(args, "rt_periods", 6))
+    factors = sorted(float(f) for f in getattr(args, "rt_factors", (0.05, 0.1, 0.15, 0.2)))
+    print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (MPC one period "
+          f"ahead, sim_node lockstep:=false wait_first_command:=true)")
+    rows, loads = [], [_load()]
+    with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
+        for rtf in factors:
+            out = Path(tmp) / f"rtf{rtf:g}"
+            out.mkdir()
+            scenario = demo.demo_scenario(out, "paper", periods)
+            run = demo.fly_closed_loop(out, scenario, periods, "paper", {}, rtf)
+            flight = demo.analyse(out, scenario, periods, "paper", "paper")
+            held, _ = demo.outcome(flight.boundaries, flight.solves, flight.cmds, periods, run["sim_rc"], flight.late)
+            errors = [b["error_controlled"] for b in flight.boundaries]
+            times = [v["solve_time_s"] for v in flight.solves]
+            rows.append({"real_time_factor": rtf, "held": held, "late_periods": flight.late, "errors": errors,
+                         "solve_time_median_s": float(np.median(times)) if times else None,
+                         "solve_time_max_s": float(np.max(times)) if times else None,
+                         "period_wall_s": float(flight.T / rtf)})
+            loads.append(_load())
+            r, last = rows[-1], next((e for e in reversed(errors) if e is not None), float("nan"))
+            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'}; period {r['period_wall_s']:.3f} s wall, solves median "
+                  f"{r['solve_time_median_s'] or float('nan'):.3f} s, max {r['solve_time_max_s'] or float('nan'):.3f} s; "
+                  f"late periods {flight.late or 'none'}; error at the last boundary reached {last:.4f}", flush=True)
+    held = [r["real_time_factor"] for r in rows if r["held"]]
+    best = max(held) if held else None
+    print(f"  highest factor held: {best if best is not None else 'none'} (of {', '.join(f'{f:g}' for f in factors)}); "
+          f"load average before / after each run: {' | '.join(loads)}")
+    return {"periods": periods, "runs": rows, "highest_factor_held": best, "loadavg": loads}
