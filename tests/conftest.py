@@ -13,7 +13,7 @@ TESTS_DIR = Path(__file__).resolve().parent
 sys.path.insert(0, str(TESTS_DIR / "helpers"))
 
 
-#: The test runs' ROS_DOMAIN_ID range, movable by the user (README, "The two commands"): each run
+#: The test runs' ROS_DOMAIN_ID range, movable by the user (docs/install-and-test.md): each run
 #: takes FWUAV_TEST_DOMAIN_BASE + (pid % FWUAV_TEST_DOMAIN_COUNT), so concurrent runs on one host
 #: do not meet. Default: fwuav_sim.ros.launch.DOMAINS["tests"] (60-101, clear of the default domain 0,
 #: of the demo's and the bench's ranges, and below 102; see there).

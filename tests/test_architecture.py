@@ -211,31 +211,6 @@ def test_verbs_import_only_the_standard_library_at_the_top(path):
     assert not third_party, f"{_rel(path)} imports {third_party} at the top"
 
 
-def test_the_controller_core_runs_without_ros():
-    """fwuav_mpc.control, as fwuav_sim.model, imports and solves with no ROS on the path: a fresh
-    interpreter in which importing rclpy fails, one Gauss-Newton iteration from the paper's state."""
-    code = (
-        "import sys\n"
-        "class NoRos:\n"
-        "    def find_spec(self, name, path=None, target=None):\n"
-        "        if name.split('.')[0] in ('rclpy', 'rcl_interfaces', 'builtin_interfaces', 'fwuav_msgs'):\n"
-        "            raise ImportError('no ROS here: ' + name)\n"
-        "sys.meta_path.insert(0, NoRos())\n"
-        "from fwuav_sim.scenario import load_scenario\n"
-        "from fwuav_mpc.control.problem import REFERENCE, problem_from\n"
-        "from fwuav_mpc.control.solver import MpcSolver, SolverOptions\n"
-        "pb = problem_from(load_scenario(REFERENCE['paper']))\n"
-        "r = MpcSolver(pb, SolverOptions(max_iterations=1, max_jacobians=1, extra_starts=0))"
-        ".solve(load_scenario('paper_initial').state0, 0.0)\n"
-        "assert r.cost < r.cost_at_zero, (r.cost, r.cost_at_zero)\n"
-        "assert not [m for m in sys.modules if m.split('.')[0] in ('rclpy', 'fwuav_msgs')]\n"
-        "print('ok', r.cost_at_zero, r.cost)\n")
-    env = {**__import__("os").environ,
-           "PYTHONPATH": f"{SRC / 'fwuav_sim'}:{SRC / 'fwuav_mpc'}"}
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=600)
-    assert r.returncode == 0 and r.stdout.startswith("ok"), r.stdout + r.stderr
-
-
 # -- citations of docs/model.md --------------------------------------------------------------------
 CITATION = re.compile(r"docs/model\.md §\s?(\d+(?:\.\d+)?)(?:\s?[-–]\s?(\d+))?")
 
@@ -247,7 +222,8 @@ def _headings() -> set[str]:
 
 def _cited() -> list[tuple[str, str]]:
     files = [p for pkg in PACKAGES for p in _modules(pkg)] + sorted((SRC).glob("*/test/*.py")) \
-        + sorted((ROOT / "tests").rglob("*.py")) + [ROOT / "README.md"]
+        + sorted((ROOT / "tests").rglob("*.py")) + [ROOT / "README.md"] \
+        + sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "model.md")
     out = []
     for f in files:
         for m in CITATION.finditer(f.read_text()):

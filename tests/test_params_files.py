@@ -13,7 +13,7 @@ import yaml
 
 from processes import Proc
 
-from fwuav_mpc import mpc_node
+from fwuav_mpc.ros import mpc_node
 from fwuav_sim.bag import BagReader, decoded
 from fwuav_sim.ros import record_node, replay_node, sim_node
 from fwuav_sim.ros.launch import ros_argv
@@ -25,7 +25,7 @@ NODES = {
     "sim_node": ("fwuav_sim", "fwuav_sim.ros.sim_node", sim_node.PARAMS, "fwuav_sim"),
     "record_node": ("fwuav_sim", "fwuav_sim.ros.record_node", record_node.PARAMS, "fwuav_recorder"),
     "replay_node": ("fwuav_sim", "fwuav_sim.ros.replay_node", replay_node.PARAMS, "fwuav_replay"),
-    "mpc_node": ("fwuav_mpc", "fwuav_mpc.mpc_node", mpc_node.PARAMS, "fwuav_mpc"),
+    "mpc_node": ("fwuav_mpc", "fwuav_mpc.ros.mpc_node", mpc_node.PARAMS, "fwuav_mpc"),
 }
 
 
@@ -59,26 +59,29 @@ def test_shipped_params_file_has_every_parameter_at_its_default_with_a_comment(e
             assert re.search(r"\[[-0-9.e+]+, [-0-9.e+]+\]", lines[i - 1]), lines[i - 1]
 
 
-#: How a row of the executable's README parameter table begins (mpc_node: a list in its paragraph).
-README_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None}
-README = (SRC.parent.parent / "README.md").read_text()
+#: How a row of the executable's parameter table in docs/nodes.md begins (mpc_node: a list in its
+#: paragraph of docs/mpc.md).
+DOC_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None}
+DOCS = SRC.parent.parent / "docs"
+NODES_DOC = (DOCS / "nodes.md").read_text()
 
 
 def mpc_paragraph() -> str:
-    """The README paragraph that lists mpc_node's parameters: '`mpc_node` (parameters ... )'."""
-    start = README.index("`mpc_node` (parameters")
-    return README[start:README.index(")\nsolves at every period boundary", start)]
+    """The paragraph of docs/mpc.md that lists mpc_node's parameters: '`mpc_node` (parameters ... )'."""
+    text = (DOCS / "mpc.md").read_text()
+    start = text.index("`mpc_node` (parameters")
+    return text[start:text.index(")\nsolves at every period boundary", start)]
 
 
 @pytest.mark.parametrize("executable, param", [(e, p) for e in sorted(NODES) for p in NODES[e][2]],
                          ids=lambda v: v if isinstance(v, str) else v.name)
-def test_every_parameter_is_in_the_readme_with_its_default(executable, param):
-    """The README is where a ROS user looks a parameter up: the sim, record and replay tables have one
+def test_every_parameter_is_in_the_docs_with_its_default(executable, param):
+    """docs/nodes.md is where a ROS user looks a parameter up: the sim, record and replay tables have one
     row per parameter with its declared default; the MPC node's paragraph names each of its own."""
-    if README_ROWS[executable] is None:
+    if DOC_ROWS[executable] is None:
         assert f"`{param.name}`" in mpc_paragraph()
         return
-    rows = re.findall(rf"^{re.escape(README_ROWS[executable])}`{param.name}` \| ([^|]+) \|", README, re.M)
+    rows = re.findall(rf"^{re.escape(DOC_ROWS[executable])}`{param.name}` \| ([^|]+) \|", NODES_DOC, re.M)
     assert len(rows) == 1, rows
     if isinstance(param.default, (int, float)) and not isinstance(param.default, bool):
         assert float(rows[0].split()[0]) == pytest.approx(float(param.default)), rows[0]
@@ -141,7 +144,7 @@ def test_mpc_node_runs_from_its_params_file_and_takes_whole_numbers_for_decimals
 def test_bag_qos_metadata_holds_what_discovery_reports(flights):
     """offered_qos_profiles hold the publishers' reliability and durability; their history and depth
     are not in DDS discovery, so the bag says history unknown, depth 0 (as rosbag2's bags do), not
-    the publishers' keep-last 1000 (README, "Bags")."""
+    the publishers' keep-last 1000 (docs/nodes.md, "Bags")."""
     meta = yaml.safe_load((flights["bag"] / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
     qos = {t["topic_metadata"]["name"]: t["topic_metadata"]["offered_qos_profiles"]
            for t in meta["topics_with_message_count"]}
