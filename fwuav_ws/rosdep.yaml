@@ -1,6 +1,6 @@
 # rosdep keys of the Python packages fwuav imports that have no key in rosdistro (checked
 # against ros/rosdistro rosdep/python.yaml: no mcap, mcap-ros2-support or rosbags entry; Dask's
-# distributed and pyarrow, for the campaign engine, are given the same way). Their
+# distributed and pyarrow, for the campaign engine, and gymnasium, for the environment, are given the same way). Their
 # versions are pinned in requirements.txt. To let `rosdep install` resolve them:
 #   echo "yaml file://$PWD/fwuav_ws/rosdep.yaml" | sudo tee /etc/ros/rosdep/sources.list.d/50-fwuav.list
 #   rosdep update
@@ -42,3 +42,10 @@ python3-pyarrow-pip:
   ubuntu:
     pip:
       packages: [pyarrow]
+python3-gymnasium-pip:
+  debian:
+    pip:
+      packages: [gymnasium]
+  ubuntu:
+    pip:
+      packages: [gymnasium]

@@ -56,10 +56,10 @@ def _imports(path: Path) -> set[str]:
 #: Each package's layers, bottom to top; a module may import only its own layer or those below, and
 #: only the layers of the other package that the table allows (fwuav_mpc builds on fwuav_sim).
 LAYERS = {"fwuav_sim": ["model", "core", "studies", "ros", "verb"],
-          "fwuav_mpc": ["control", "studies", "ros", "verb"]}
+          "fwuav_mpc": ["control", "envs", "studies", "ros", "verb"]}
 #: The fwuav_sim layers that each fwuav_mpc layer may use: the controller core only the flight model
 #: and the core (session, scenario), the studies also fwuav_sim's studies, the ROS layer its ROS layer.
-MPC_USES_SIM = {"control": {"model", "core"}, "studies": {"model", "core", "studies"},
+MPC_USES_SIM = {"control": {"model", "core"}, "envs": {"model", "core"}, "studies": {"model", "core", "studies"},
                 "ros": {"model", "core", "studies", "ros"}, "verb": set(LAYERS["fwuav_sim"])}
 #: The layers in which rclpy and the message packages may be imported.
 ROS_LAYERS = {"ros"}
@@ -108,7 +108,7 @@ def test_ros_is_imported_only_in_the_ros_layers(path):
 def test_the_ros_users_are_the_nodes_and_their_adapters():
     """The check above sees the modules that really import ROS (it fails if it misses them)."""
     users = {_dotted(p) for p in _ros_users()}
-    assert {"fwuav_sim.ros.sim_node", "fwuav_sim.ros.messages", "fwuav_mpc.ros.mpc_node"} <= users
+    assert {"fwuav_sim.ros.sim_node", "fwuav_sim.ros.messages", "fwuav_mpc.ros.controller_node"} <= users
 
 
 def _upward(path: Path) -> list[str]:

@@ -286,14 +286,14 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     --weighting says (a table must not mix two controllers). The recorded solver is what is flown."""
     import dataclasses
 
-    from fwuav_mpc.studies.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _reference, check_dir, make_config
+    from fwuav_mpc.studies.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _controller, check_dir, make_config
     from fwuav_mpc.control.solver import SolverOptions
 
     cfg = make_config("small", periods=3)
     assert cfg.weighting == "boundaries"
     recorded = json.loads(cfg.mpc_solver)
     assert recorded["max_iterations"] == cfg.mpc_iterations and recorded["time_budget_s"] >= 1e9
-    assert dataclasses.asdict(_reference(cfg.variant, cfg.weighting, cfg.mpc_solver)[2].options) == recorded
+    assert dataclasses.asdict(_controller(cfg)[1].solver.options) == recorded
     assert SolverOptions(**recorded) == dataclasses.replace(SolverOptions(), time_budget_s=recorded["time_budget_s"])
     old = cfg.to_json()
     del old["weighting"], old["mpc_solver"]

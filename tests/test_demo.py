@@ -55,7 +55,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     s = summary["solves"]
     assert [v["period"] for v in s] == [0] and not s[0]["wall_cap_bound"]
     assert s[0]["solve_time_over_T"] == pytest.approx(s[0]["solve_time_s"] / summary["flapping_period_s"])
-    assert " T" in s[0]["message"] and "solve " in s[0]["message"]  # the ratio, as the status says it
+    assert " T" in s[0]["message"] and "compute " in s[0]["message"]  # the ratio, as the status says it
     assert "weighted error ||W_x o (X - X_d)|| at the period boundaries" in run.stdout
     assert "period 0: J" in run.stdout and "outcome: STABILISED" in run.stdout
     assert "refused" not in (out / "logs" / "sim.log").read_text()

@@ -188,7 +188,7 @@ def _python_blocks(page: Path) -> list[str]:
 
 def test_the_readmes_python_runs_without_ros():
     """The README's Python example runs as shown, in a fresh interpreter with the two package
-    sources on the path and rclpy made unimportable; its solve lowers J below J(Delta = 0)."""
+    sources on the path and rclpy made unimportable; its closed loop lowers the error fivefold."""
     import os
     import subprocess
     import sys
@@ -201,7 +201,7 @@ def test_the_readmes_python_runs_without_ros():
              "        if name.split('.')[0] in ('rclpy', 'fwuav_msgs'):\n"
              "            raise ImportError('no ROS here: ' + name)\n"
              "sys.meta_path.insert(0, NoRos())\n")
-    check = "\nassert result.cost < result.cost_at_zero, (result.cost, result.cost_at_zero)\nprint('ok')\n"
+    check = "\nassert flight.status is None and flight.errors[-1] < flight.errors[0] / 5, flight\nprint('ok')\n"
     src = ROOT / "fwuav_ws" / "src"
     env = {**os.environ, "PYTHONPATH": f"{src / 'fwuav_sim'}:{src / 'fwuav_mpc'}"}
     r = subprocess.run([sys.executable, "-c", guard + "\n".join(blocks) + check], capture_output=True,

@@ -27,7 +27,7 @@ from fwuav_sim.scenario import resolve
 ROOT = Path(__file__).resolve().parent.parent
 JS = Path(__file__).resolve().parent / "foxglove"
 S = 100  # substeps per period
-TOPICS = {"/clock", "/fwuav/body_state", "/fwuav/odometry", "/fwuav/wing_state", "/fwuav/diagnostics",
+TOPICS = {"/clock", "/fwuav/simulator_info", "/fwuav/body_state", "/fwuav/odometry", "/fwuav/wing_state", "/fwuav/diagnostics",
           "/fwuav/markers"}
 CLOSED_LOOP = TOPICS | {"/fwuav/command", "/fwuav/controller_status", "/fwuav/tracking_error"}
 

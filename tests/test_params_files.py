@@ -13,7 +13,7 @@ import yaml
 
 from processes import Proc
 
-from fwuav_mpc.ros import mpc_node
+from fwuav_mpc.ros import controller_node, mpc_node
 from fwuav_sim.bag import BagReader, decoded
 from fwuav_sim.ros import record_node, replay_node, sim_node
 from fwuav_sim.ros.launch import ros_argv
@@ -26,6 +26,7 @@ NODES = {
     "record_node": ("fwuav_sim", "fwuav_sim.ros.record_node", record_node.PARAMS, "fwuav_recorder"),
     "replay_node": ("fwuav_sim", "fwuav_sim.ros.replay_node", replay_node.PARAMS, "fwuav_replay"),
     "mpc_node": ("fwuav_mpc", "fwuav_mpc.ros.mpc_node", mpc_node.PARAMS, "fwuav_mpc"),
+    "controller_node": ("fwuav_mpc", "fwuav_mpc.ros.controller_node", controller_node.PARAMS, "fwuav_controller"),
 }
 
 
@@ -61,7 +62,8 @@ def test_shipped_params_file_has_every_parameter_at_its_default_with_a_comment(e
 
 #: How a row of the executable's parameter table in docs/nodes.md begins (mpc_node: a list in its
 #: paragraph of docs/mpc.md).
-DOC_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None}
+DOC_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None,
+            "controller_node": None}
 DOCS = SRC.parent.parent / "docs"
 NODES_DOC = (DOCS / "nodes.md").read_text()
 
@@ -69,7 +71,7 @@ NODES_DOC = (DOCS / "nodes.md").read_text()
 def mpc_paragraph() -> str:
     """The paragraph of docs/mpc.md that lists mpc_node's parameters: '`mpc_node` (parameters ... )'."""
     text = (DOCS / "mpc.md").read_text()
-    start = text.index("`mpc_node` (parameters")
+    start = text.index("`mpc_node` (the controller node")
     return text[start:text.index(")\nsolves at every period boundary", start)]
 
 

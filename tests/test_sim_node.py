@@ -312,10 +312,11 @@ def test_replay_refuses_a_topic_not_in_the_bag(open_loop, tmp_path, ros_env):
 
 def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, ros_env):
     """Every sample of every topic is in the bag, the latched markers too (published every period with
-    keep-last 1: the recorder's own depth keeps them when it is busy), although record_run interrupts
-    the recorder the moment the simulator exits."""
+    keep-last 1: the recorder's own depth keeps them when it is busy) and the simulator's contract
+    (once), although record_run interrupts the recorder the moment the simulator exits."""
     periods = 10
     bag, _ = record_run(tmp_path, ros_env, "drained", {"scenario": "hover_abdomen", "periods": periods})
     counts = dict(Counter(m.topic for m in BagReader(bag).messages()))
     streams = ["/clock", "/fwuav/body_state", "/fwuav/diagnostics", "/fwuav/odometry", "/fwuav/wing_state"]
-    assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods}, counts
+    assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods,
+                      "/fwuav/simulator_info": 1}, counts

@@ -51,6 +51,11 @@ def samples() -> dict[str, Any]:
             header=_header(6, "fwuav_ned"), time_s=0.17, period_index=2, substep_index=3,
             position_error=_vec(1e-4, -2e-4, 3e-4), attitude_error=_vec(0.01, -0.02, 0.03),
             velocity_error=_vec(-0.1, 0.2, -0.3), angular_velocity_error=_vec(1.5, -2.5, 3.5), weighted_error=0.0338),
+        "SimulatorInfo": fm.SimulatorInfo(
+            header=_header(7, "fwuav_ned"), scenario="paper_initial", reference="hover_abdomen", variant="consistent",
+            period_s=0.0850517, frequency_hz=11.7575390321, substeps_per_period=200, n_s=20, time_tolerance_s=1e-9,
+            delta_bound_rad=0.45, sixth_control="psi_m", lockstep=True, real_time_factor=0.25, wait_first_command=True,
+            command_timeout_s=12.5, on_timeout="stop", wait_for_controller_s=30.0),
     }
 
 

@@ -20,5 +20,6 @@ setup(
     description="Model-predictive controller of the fwuav flapping-wing UAV.",
     license="BSD-3-Clause",
     tests_require=["pytest"],
-    entry_points={"console_scripts": ["mpc_node = fwuav_mpc.ros.mpc_node:main"]},
+    entry_points={"console_scripts": ["mpc_node = fwuav_mpc.ros.mpc_node:main",
+                                      "controller_node = fwuav_mpc.ros.controller_node:main"]},
 )

@@ -14,6 +14,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/WingKinematicsCommand.msg"
   "msg/ControllerStatus.msg"
   "msg/TrackingError.msg"
+  "msg/SimulatorInfo.msg"
   DEPENDENCIES std_msgs geometry_msgs builtin_interfaces
 )
 

@@ -1,20 +1,29 @@
-# Parameters of fwuav_mpc/mpc_node (node name fwuav_mpc): every parameter at its default.
+# Parameters of fwuav_mpc/mpc_node (node name fwuav_mpc; the controller node hosting the MPC): every parameter at its default.
 # Installed to share/fwuav_mpc/config/mpc_node.yaml. Copy it, change what you need, and pass it:
 #   ros2 run fwuav_mpc mpc_node --ros-args --params-file mpc_node.yaml
 #   ./fwuav mpc --params-file fwuav_ws/src/fwuav_mpc/config/mpc_node.yaml
 # A -p name:=value (or a ./fwuav option) after the file wins; decimal parameters also take
 # whole numbers (20 = 20.0). An unknown name, a wrong type or a value out of range stops the
 # node with exit status 2 and a message naming the parameter and what it accepts.
+# The MPC's own settings (horizon_periods and below) apply to controller mpc only.
 fwuav_mpc:
   ros__parameters:
+    # the controller: mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
+    controller: mpc
     # hover-orbit scenario: reference X_d and hover kinematics (a string)
     reference: hover_abdomen
-    # aerodynamic variant of the prediction model (paper | consistent); empty: the reference's (a string)
+    # aerodynamic variant of the plant (paper | consistent); empty: the reference's (a string)
     variant: ""
-    # prediction integrator steps per period (as the simulator) (an integer in [10, 10000])
+    # the simulator's integrator steps per period (the prediction model's) (an integer in [10, 10000])
     substeps_per_period: 100
     # knot intervals per period (an integer in [2, 100])
     n_s: 10
+    # what the sixth Delta acts on: psi_0 | psi_m, as the simulator's sixth_control; empty: the MPC formulation's (psi_0 for paper, psi_m for authors) (a string)
+    sixth_control: ""
+    # answer periods 0 .. periods-1 only; 0 = every period (an integer in [0, 10000000])
+    periods: 0
+    # answer one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
+    ahead: false
     # prediction horizon [periods] (an integer in [1, 10])
     horizon_periods: 2
     # MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node sixth_control:=psi_m); docs/model.md §8 (a string)
@@ -35,7 +44,3 @@ fwuav_mpc:
     extra_starts: 2
     # seed of the perturbed starts (with the period index) (an integer in [0, 2147483647])
     seed: 0
-    # answer periods 0 .. periods-1 only; 0 = every period (an integer in [0, 10000000])
-    periods: 0
-    # solve one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
-    ahead: false

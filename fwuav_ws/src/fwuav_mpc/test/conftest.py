@@ -16,3 +16,11 @@ def orbit():
 @pytest.fixture(scope="session")
 def problem(orbit):
     return problem_from(orbit)
+
+
+@pytest.fixture(scope="session")
+def setup():
+    """The controllers' setup of the paper's closed loop (the simulator's defaults)."""
+    from fwuav_mpc.control.controller import ControlSetup
+
+    return ControlSetup()

@@ -1,4 +1,4 @@
-"""What the MPC node solves, from which state (schedule.AnswerSchedule, docs/model.md §8.3), without
+"""What the controller node solves, from which state (schedule.AnswerSchedule, docs/model.md §8.3), without
 ROS: lock-step answers every boundary from its measured state; one period ahead answers the first
 boundary from its state and then period p + 1 from the boundary predicted by flying the command
 sent for p (Delta = 0 if none was sent), dropping boundaries whose periods have begun."""
@@ -13,108 +13,116 @@ from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 
 
-def knots_for(problem, period: int) -> np.ndarray:
-    k = np.zeros((6, problem.n_s + 1))
-    k[:, 1:-1] = 1e-3 * (period + 1) * np.sin(np.arange(problem.n_s - 1) + np.arange(6)[:, None])
+def knots_for(setup, period: int) -> np.ndarray:
+    k = np.zeros((6, setup.n_s + 1))
+    k[:, 1:-1] = 1e-3 * (period + 1) * np.sin(np.arange(setup.n_s - 1) + np.arange(6)[:, None])
     return k
 
 
-def flown(orbit, problem, state: BodyState, t0: float, knots: np.ndarray) -> np.ndarray:
+def flown(orbit, setup, state: BodyState, t0: float, knots: np.ndarray) -> np.ndarray:
     """The state one period later, flown here independently of the schedule."""
-    d = DeltaSchedule(knots[None], t0_s=t0, dt_s=problem.T_s / problem.n_s, sixth=problem.sixth)
-    tr = simulate(orbit.model, orbit.kinematics, state, 1, problem.substeps_per_period, delta=d, t0_s=t0)
-    return tr.state_at(problem.substeps_per_period).to_vector()
+    d = DeltaSchedule(knots[None], t0_s=t0, dt_s=setup.T_s / setup.n_s, sixth=setup.sixth_control)
+    tr = simulate(orbit.model, orbit.kinematics, state, 1, setup.substeps_per_period, delta=d, t0_s=t0)
+    return tr.state_at(setup.substeps_per_period).to_vector()
 
 
-def answer_all(schedule, problem):
+def answer_all(schedule, setup):
     out = []
     for job in schedule.jobs():
         out.append(job)
-        schedule.sent(job.period, knots_for(problem, job.period))
+        schedule.sent(job.period, knots_for(setup, job.period))
     return out
 
 
-def test_lockstep_answers_every_boundary_from_its_measured_state(orbit, problem):
-    s = AnswerSchedule(problem, periods=2)
-    T = problem.T_s
+def test_lockstep_answers_every_boundary_from_its_measured_state(orbit, setup):
+    s = AnswerSchedule(setup, periods=2)
+    T = setup.T_s
     for p in range(3):  # boundary 2 is past the last period asked for
         s.on_boundary(p, p * T, orbit.state0)
-        jobs = answer_all(s, problem)
+        jobs = answer_all(s, setup)
         assert [(j.period, j.t0_s) for j in jobs] == ([(p, p * T)] if p < 2 else [])
         assert all(j.state is orbit.state0 for j in jobs)
     s.on_boundary(1, T, orbit.state0)  # a repeated boundary is not answered twice
-    assert answer_all(s, problem) == []
+    assert answer_all(s, setup) == []
 
 
-def test_ahead_answers_the_first_boundary_then_the_next_period_from_its_prediction(orbit, problem):
-    s = AnswerSchedule(problem, periods=3, ahead=True)
-    T, x0 = problem.T_s, orbit.state0
+def test_ahead_answers_the_first_boundary_then_the_next_period_from_its_prediction(orbit, setup):
+    s = AnswerSchedule(setup, periods=3, ahead=True)
+    T, x0 = setup.T_s, orbit.state0
     s.on_boundary(0, 0.0, x0)
-    first, second = answer_all(s, problem)
+    first, second = answer_all(s, setup)
     assert (first.period, first.state) == (0, x0)
     assert (second.period, second.t0_s) == (1, pytest.approx(T))
-    np.testing.assert_allclose(second.state.to_vector(), flown(orbit, problem, x0, 0.0, knots_for(problem, 0)),
+    np.testing.assert_allclose(second.state.to_vector(), flown(orbit, setup, x0, 0.0, knots_for(setup, 0)),
                                rtol=0, atol=1e-12)
     measured = second.state  # the simulator flew period 0 with its command
     s.on_boundary(1, T, measured)
-    (third,) = answer_all(s, problem)
+    (third,) = answer_all(s, setup)
     assert third.period == 2
-    np.testing.assert_allclose(third.state.to_vector(), flown(orbit, problem, measured, T, knots_for(problem, 1)),
+    np.testing.assert_allclose(third.state.to_vector(), flown(orbit, setup, measured, T, knots_for(setup, 1)),
                                rtol=0, atol=1e-12)
     s.on_boundary(2, 2 * T, third.state)  # period 3 is past periods = 3
-    assert answer_all(s, problem) == []
+    assert answer_all(s, setup) == []
 
 
-def test_ahead_drops_boundaries_whose_periods_have_begun_and_predicts_delta_zero_without_a_command(orbit, problem):
+def test_ahead_drops_boundaries_whose_periods_have_begun_and_predicts_delta_zero_without_a_command(orbit, setup):
     """A solver that fell behind: boundaries 0..2 arrive before it looks. Only the newest counts; no
     command was sent for period 2, so the simulator flies Delta = 0 there, and so does the prediction."""
-    s = AnswerSchedule(problem, ahead=True)
-    T, x0 = problem.T_s, orbit.state0
-    s.sent(0, knots_for(problem, 0))
-    s.sent(1, knots_for(problem, 1))
+    s = AnswerSchedule(setup, ahead=True)
+    T, x0 = setup.T_s, orbit.state0
+    s.sent(0, knots_for(setup, 0))
+    s.sent(1, knots_for(setup, 1))
     for p in range(3):
         s.on_boundary(p, p * T, x0)
-    (job,) = answer_all(s, problem)
+    (job,) = answer_all(s, setup)
     assert job.period == 3 and job.t0_s == pytest.approx(3 * T)
-    np.testing.assert_allclose(job.state.to_vector(), flown(orbit, problem, x0, 2 * T, np.zeros((6, problem.n_s + 1))),
+    np.testing.assert_allclose(job.state.to_vector(), flown(orbit, setup, x0, 2 * T, np.zeros((6, setup.n_s + 1))),
                                rtol=0, atol=1e-12)
 
 
-def test_a_prediction_that_leaves_the_envelope_is_not_answered_and_says_why(orbit, problem):
-    s = AnswerSchedule(problem, ahead=True)
+def test_a_prediction_that_leaves_the_envelope_is_not_answered_and_says_why(orbit, setup):
+    s = AnswerSchedule(setup, ahead=True)
     s0 = orbit.state0
     wild = BodyState(s0.x, s0.R, s0.x_dot, s0.Omega + 400.0)
-    s.sent(0, knots_for(problem, 0))
+    s.sent(0, knots_for(setup, 0))
     s.on_boundary(0, 0.0, wild)
     (job,) = list(s.jobs())
     assert job.period == 1 and job.state is None and "prediction of the next boundary" in job.why
 
 
-def _ahead_through_period_0(orbit, problem) -> AnswerSchedule:
-    s = AnswerSchedule(problem, ahead=True)
+def _ahead_through_period_0(orbit, setup) -> AnswerSchedule:
+    s = AnswerSchedule(setup, ahead=True)
     assert s.on_boundary(0, 0.0, orbit.state0) is None  # nothing was predicted for the first boundary
-    answer_all(s, problem)  # period 0 from x0, period 1 from its predicted boundary
+    answer_all(s, setup)  # period 0 from x0, period 1 from its predicted boundary
     return s
 
 
-def test_ahead_a_boundary_flown_with_its_command_is_its_prediction(orbit, problem):
-    s = _ahead_through_period_0(orbit, problem)
-    x1 = flown(orbit, problem, orbit.state0, 0.0, knots_for(problem, 0))  # flown here, independently
-    assert s.on_boundary(1, problem.T_s, BodyState.from_vector(x1)) < 1e-12
+def test_ahead_a_boundary_flown_with_its_command_is_its_prediction(orbit, setup):
+    s = _ahead_through_period_0(orbit, setup)
+    x1 = flown(orbit, setup, orbit.state0, 0.0, knots_for(setup, 0))  # flown here, independently
+    assert s.on_boundary(1, setup.T_s, BodyState.from_vector(x1)) < 1e-12
 
 
-def test_ahead_a_boundary_flown_without_its_command_is_off_by_the_flights_distance(orbit, problem):
+def test_ahead_a_boundary_flown_without_its_command_is_off_by_the_flights_distance(orbit, setup):
     """The command came late: the simulator flew Delta = 0."""
-    s = _ahead_through_period_0(orbit, problem)
-    with_command = flown(orbit, problem, orbit.state0, 0.0, knots_for(problem, 0))
-    x1 = flown(orbit, problem, orbit.state0, 0.0, np.zeros((6, problem.n_s + 1)))
-    gap = s.on_boundary(1, problem.T_s, BodyState.from_vector(x1))
-    assert gap == pytest.approx(np.linalg.norm(problem.W_x * (x1 - with_command)), rel=1e-9)
+    s = _ahead_through_period_0(orbit, setup)
+    with_command = flown(orbit, setup, orbit.state0, 0.0, knots_for(setup, 0))
+    x1 = flown(orbit, setup, orbit.state0, 0.0, np.zeros((6, setup.n_s + 1)))
+    gap = s.on_boundary(1, setup.T_s, BodyState.from_vector(x1))
+    assert gap == pytest.approx(np.linalg.norm(setup.W_x * (x1 - with_command)), rel=1e-9)
     assert gap > PREDICTION_TOL
 
 
-def test_lockstep_predicts_nothing(orbit, problem):
-    s = AnswerSchedule(problem)
-    for p in range(2):
-        assert s.on_boundary(p, p * problem.T_s, orbit.state0) is None
-        answer_all(s, problem)
+def test_lockstep_checks_every_boundary_against_its_prediction(orbit, setup):
+    """Lock-step too: a boundary flown with the command sent is its prediction (round-off), one flown
+    with Delta = 0 instead (the command was refused) is off by the two flights' distance."""
+    s = AnswerSchedule(setup)
+    assert s.on_boundary(0, 0.0, orbit.state0) is None
+    answer_all(s, setup)
+    x1 = flown(orbit, setup, orbit.state0, 0.0, knots_for(setup, 0))
+    assert s.on_boundary(1, setup.T_s, BodyState.from_vector(x1)) < 1e-12
+    answer_all(s, setup)
+    x2 = flown(orbit, setup, BodyState.from_vector(x1), setup.T_s, knots_for(setup, 1))
+    x2_zero = flown(orbit, setup, BodyState.from_vector(x1), setup.T_s, np.zeros((6, setup.n_s + 1)))
+    gap = s.on_boundary(2, 2 * setup.T_s, BodyState.from_vector(x2_zero))
+    assert gap == pytest.approx(np.linalg.norm(setup.W_x * (x2_zero - x2)), rel=1e-9) and gap > PREDICTION_TOL

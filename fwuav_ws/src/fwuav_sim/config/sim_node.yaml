@@ -9,6 +9,8 @@ fwuav_sim:
   ros__parameters:
     # scenario YAML file or shipped name: initial state, hover kinematics, model (a string)
     scenario: hover_abdomen
+    # the reference hover orbit X_d named on /fwuav/simulator_info; empty: the shipped orbit whose variant and kinematics the scenario flies, if any (a string)
+    reference: ""
     # aerodynamic model variant (paper | consistent); empty: the scenario's (a string)
     variant: ""
     # integrator steps per flapping period (an integer in [1, 100000])

@@ -27,6 +27,10 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+#: The reference hover orbit X_d (with abdomen undulation) of each model variant (docs/model.md §8):
+#: Table 1 for the paper's model, the orbit of ./fwuav hover for the consistent one (Table 1 is not
+#: periodic there). The simulator names it on /fwuav/simulator_info; the controllers track it.
+REFERENCE = {"paper": "hover_abdomen", "consistent": "orbit_consistent_varying"}
 ROTATION_TOL = 1e-6  #: ||R^T R - I|| accepted without projection
 PROJECTION_TOL = 1e-2  #: ||R^T R - I|| up to which project_to_so3 projects (the paper's 4-digit R(0): ~1e-4)
 
@@ -238,3 +242,16 @@ def read_text(path: Path) -> str:
 def load_scenario(name_or_path: str) -> Scenario:
     path = resolve(name_or_path)
     return parse_scenario(read_text(path), source=path.name)
+
+
+def reference_of(scenario: Scenario) -> str:
+    """The shipped reference orbit (REFERENCE) whose model variant and hover kinematics the scenario
+    flies, or "" if none: what the simulator names as X_d on /fwuav/simulator_info."""
+    name = REFERENCE.get(scenario.model.aero.variant)
+    if name is None:
+        return ""
+    try:
+        orbit = load_scenario(name)
+    except ScenarioError:
+        return ""
+    return name if orbit.kinematics == scenario.kinematics else ""

@@ -260,6 +260,37 @@ class Session:
         return out
 
 
+def contract(settings: SimSettings, scenario: Scenario, scenario_name: str, reference: str) -> dict:
+    """The simulator's timing contract, the fields of /fwuav/simulator_info (fwuav_msgs/SimulatorInfo,
+    docs/controllers.md): what a controller needs to answer the period boundaries."""
+    T = float(scenario.kinematics.T)
+    s = settings
+    return {"scenario": scenario_name, "reference": reference, "variant": scenario.model.aero.variant,
+            "period_s": T, "frequency_hz": 1.0 / T, "substeps_per_period": s.substeps_per_period, "n_s": s.n_s,
+            "time_tolerance_s": TIME_TOL_S, "delta_bound_rad": s.delta_bound_rad, "sixth_control": s.sixth_control,
+            "lockstep": s.lockstep, "real_time_factor": s.real_time_factor,
+            "wait_first_command": s.wait_first_command, "command_timeout_s": s.command_timeout_s,
+            "on_timeout": s.on_timeout, "wait_for_controller_s": s.wait_for_controller_s}
+
+
+def startup_line(settings: SimSettings, T_s: float, command_topic: str) -> str:
+    """The simulator's start-up line: its timing, and what it does while no controller is there."""
+    s = settings
+    mode = ("lock-step" if s.lockstep else f"free-running at {s.real_time_factor:g}x real time"
+            + (" after the first command" if s.wait_first_command else ""))
+    head = f"{mode}; T = {T_s * 1e3:.6g} ms (f = {1.0 / T_s:.9g} Hz), n_s = {s.n_s}, commands on {command_topic}"
+    waits = s.lockstep or s.wait_first_command
+    if waits and s.wait_for_controller_s > 0:
+        then = "flying Delta = 0 (on_timeout = hold)" if s.on_timeout == "hold" else "stopping (on_timeout = stop)"
+        return f"{head}; waiting up to {s.wait_for_controller_s:g} s for a controller, then {then}"
+    if waits:
+        return (f"{head}; a controller already publishing is waited for, up to {s.command_timeout_s:g} s per "
+                f"period; with none, open loop (Delta = 0). Starting a controller later? set "
+                f"wait_for_controller_s (e.g. 30)")
+    return (f"{head}; a period whose command has not arrived flies Delta = 0. A controller must be "
+            f"publishing before the start (wait_first_command:=true waits for its first command)")
+
+
 def settings_from(values: dict) -> SimSettings:
     """SimSettings from a mapping of field values (unknown keys refused)."""
     names = {f.name for f in fields(SimSettings)}

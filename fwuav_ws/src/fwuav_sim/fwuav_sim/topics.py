@@ -6,9 +6,10 @@ no-ROS readers of a bag (figures, demo summary, benchmarks, Foxglove layout) use
 QoS (see docs/nodes.md, "Topics and QoS"):
 - state streams (body state, odometry, wing state, diagnostics, tracking error, /clock): reliable, volatile,
   keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind loses nothing;
-- command, controller status, markers: reliable, transient-local, keep-last 1, so no command is
-  lost in the lock-step exchange (one command in flight per period) and a late joiner receives
-  the last one.
+- command, controller status, markers, simulator info: reliable, transient-local, keep-last 1, so
+  no command is lost in the lock-step exchange (one command in flight per period) and a late joiner
+  receives the last one (a controller started after the simulator still gets its contract). A
+  command publisher must use this QoS: a volatile one never delivers to the simulator's reader.
 """
 from __future__ import annotations
 
@@ -36,14 +37,15 @@ TOPICS: dict[str, Topic] = {
     "controller_status": Topic("fwuav/controller_status", "fwuav_msgs/msg/ControllerStatus"),
     "tracking_error": Topic("fwuav/tracking_error", "fwuav_msgs/msg/TrackingError"),
     "clock": Topic("/clock", "rosgraph_msgs/msg/Clock"),
+    "simulator_info": Topic("fwuav/simulator_info", "fwuav_msgs/msg/SimulatorInfo"),
 }
 INERTIAL_FRAME = "fwuav_ned"  #: north-east-down inertial frame I
 BODY_FRAME = "fwuav_body"
 
 STREAM_QOS = Qos(reliable=True, transient_local=False, depth=1000)
 LATCHED_QOS = Qos(reliable=True, transient_local=True, depth=1)
-QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in ("markers", "command", "controller_status") else STREAM_QOS)
-                       for key in TOPICS}
+LATCHED = ("markers", "command", "controller_status", "simulator_info")
+QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for key in TOPICS}
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["/fwuav/", "/clock"]
 

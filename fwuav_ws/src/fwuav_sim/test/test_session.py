@@ -218,3 +218,31 @@ def test_a_command_for_this_period_or_the_next_is_accepted(named, accepted):
     else:
         with pytest.raises(CommandError, match=f"period_index {named}: expected {current}"):
             check_command(*args)
+
+
+# -- the timing contract and the start-up line (docs/controllers.md) ---------------------------------
+def test_the_startup_line_says_what_happens_without_a_controller():
+    from fwuav_sim.session import startup_line
+
+    T = 0.0850518
+    wait = startup_line(SimSettings(wait_for_controller_s=60.0), T, "/fwuav/command")
+    assert wait.startswith("lock-step; T = 85.0518 ms (f = 11.7575") and "n_s = 10" in wait
+    assert wait.endswith("waiting up to 60 s for a controller, then flying Delta = 0 (on_timeout = hold)")
+    stop = startup_line(SimSettings(wait_for_controller_s=5.0, on_timeout="stop"), T, "/fwuav/command")
+    assert stop.endswith("then stopping (on_timeout = stop)")
+    open_loop = startup_line(SimSettings(), T, "/fwuav/command")
+    assert "with none, open loop (Delta = 0)" in open_loop and "set wait_for_controller_s" in open_loop
+    free = startup_line(SimSettings(lockstep=False, real_time_factor=2.0), T, "/fwuav/command")
+    assert free.startswith("free-running at 2x real time;") and "flies Delta = 0" in free
+
+
+def test_the_contract_is_the_settings_and_the_scenario():
+    from fwuav_sim.scenario import load_scenario, reference_of
+    from fwuav_sim.session import TIME_TOL_S, contract
+
+    sc = load_scenario("paper_initial")
+    assert reference_of(sc) == "hover_abdomen"  # the paper's initial state flies the Table 1 kinematics
+    assert reference_of(load_scenario("hover_no_abdomen")) == ""  # no shipped reference has those kinematics
+    c = contract(SimSettings(n_s=5, sixth_control="psi_m"), sc, "paper_initial", reference_of(sc))
+    assert c["period_s"] == float(sc.kinematics.T) and c["frequency_hz"] * c["period_s"] == pytest.approx(1.0)
+    assert (c["n_s"], c["sixth_control"], c["time_tolerance_s"], c["variant"]) == (5, "psi_m", TIME_TOL_S, "paper")

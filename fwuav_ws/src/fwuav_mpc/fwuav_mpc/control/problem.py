@@ -38,9 +38,6 @@ W_X = np.r_[np.full(3, 15.0), np.full(9, 1.5), np.full(3, 5.0), np.ones(3)]
 #: formulation -> (what the sixth control acts on, |Delta| bound [rad], per-interval change limit [rad]
 #: or None); docs/model.md §8.
 FORMULATIONS = {"paper": ("psi_0", 0.2, None), "authors": ("psi_m", 0.25, 0.05)}
-#: Reference orbit X_d (with abdomen undulation) per model variant (docs/model.md §8): Table 1 for the
-#: paper's model, the orbit of ./fwuav hover for the consistent one (Table 1 is not periodic there).
-REFERENCE = {"paper": "hover_abdomen", "consistent": "orbit_consistent_varying"}
 
 
 #: Knot weightings (docs/model.md §8.2): the first is the default.
@@ -212,18 +209,6 @@ def knot_states(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarr
     rows = np.arange(1, problem.n_knots + 1) * step
     X = traj.states_at(rows).to_vector()
     return X.reshape(B, problem.n_knots, 18)
-
-
-def predict_boundary(problem: MpcProblem, state0: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
-    """The state at t0_s + T after one period flown from ``state0`` with the command ``knots``
-    (6, N_s + 1) as the formulation applies it: where a controller that solves one period ahead
-    starts its next solve (mpc_node ``ahead``). Raises ParameterError if the flight leaves the envelope."""
-    delta = problem.delta_schedule(np.asarray(knots, dtype=float)[None], t0_s)
-    traj = simulate(problem.model, problem.kinematics, state0, 1, problem.substeps_per_period, delta=delta,
-                    t0_s=t0_s, envelope=problem.envelope)
-    if traj.status[0] is not None:
-        raise ParameterError(f"prediction of the next boundary: {traj.status[0]}")
-    return traj.state_at(problem.substeps_per_period)
 
 
 def residuals(problem: MpcProblem, X: np.ndarray) -> np.ndarray:

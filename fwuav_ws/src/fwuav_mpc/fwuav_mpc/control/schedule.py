@@ -1,4 +1,4 @@
-"""Which period the MPC node answers next, and from which state (docs/model.md §8.3). No ROS.
+"""Which period the controller node answers next, and from which state (docs/model.md §8.3). No ROS.
 
 Lock-step: every period boundary the simulator publishes is answered from that measured state.
 One period ahead (``ahead``): the first boundary is answered from its measured state (the simulator
@@ -7,11 +7,12 @@ predicted by flying, from the measured state, the command sent for p, or Delta =
 sent (the simulator flies Delta = 0 then). Only the newest boundary matters ahead: older ones still
 queued are dropped, since their periods have begun.
 
-Ahead, every measured boundary after the first is compared with its prediction from the boundary
-before it and the command sent for that period (``on_boundary`` returns the weighted distance
-||W_x o (X_measured - X_predicted)||, the problem's W_x): with the simulator's model and substeps
-it is round-off when the period was flown with its command, and larger when the command came late
-or the plant differs from the prediction model.
+Every measured boundary after the first is compared with its prediction from the boundary before
+it and the command sent for that period (``on_boundary`` returns the weighted distance
+||W_x o (X_measured - X_predicted)||, the setup's W_x), in lock-step as ahead: with the simulator's
+model and substeps it is round-off when the period was flown with its command, and larger when the
+command came late, was refused, or the plant differs from the prediction model: the signal "was my
+command flown" of every controller.
 """
 from __future__ import annotations
 
@@ -23,7 +24,7 @@ from fwuav_sim.model.kinematics import N_DELTA
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 
-from fwuav_mpc.control.problem import MpcProblem, predict_boundary
+from fwuav_mpc.control.controller import ControlSetup
 
 #: A measured boundary farther than this from its prediction (weighted, as the MPC cost) was not flown
 #: as predicted: its period's command came late, or the simulator's model differs from the MPC's.
@@ -43,8 +44,8 @@ class AnswerSchedule:
     """The node calls ``on_boundary`` for every boundary state it receives, then solves each ``jobs()``
     item and reports the command it sent with ``sent(period, knots)`` before taking the next."""
 
-    def __init__(self, problem: MpcProblem, periods: int = 0, ahead: bool = False) -> None:
-        self.problem, self.periods, self.ahead = problem, periods, ahead
+    def __init__(self, setup: ControlSetup, periods: int = 0, ahead: bool = False) -> None:
+        self.setup, self.periods, self.ahead = setup, periods, ahead
         self.commands: dict[int, np.ndarray] = {}  # period -> knots (6, N_s + 1) sent
         self.pending: list[tuple[int, float, BodyState]] = []
         self.previous: tuple[int, float, BodyState] | None = None  # the last measured boundary
@@ -54,10 +55,10 @@ class AnswerSchedule:
         return period not in self.commands and (self.periods == 0 or period < self.periods)
 
     def on_boundary(self, period: int, t0_s: float, state: BodyState) -> float | None:
-        """Take the boundary state of ``period``; ahead, return its weighted distance to the state
-        predicted from the previous boundary with the command sent for its period (Delta = 0 if none),
-        None in lock-step, for the first boundary, or if the prediction left the envelope."""
-        predicted = self._prediction(period) if self.ahead else None
+        """Take the boundary state of ``period``; return its weighted distance to the state predicted
+        from the previous boundary with the command sent for its period (Delta = 0 if none), None
+        for the first boundary, after a gap, or if the prediction left the envelope."""
+        predicted = self._prediction(period)
         self.previous = (period, t0_s, state)
         if self.ahead:
             if self.wanted(period) or self.wanted(period + 1):
@@ -66,7 +67,7 @@ class AnswerSchedule:
             self.pending.append((period, t0_s, state))
         if predicted is None:
             return None
-        return float(np.linalg.norm(self.problem.W_x * (state.to_vector() - predicted.to_vector())))
+        return float(np.linalg.norm(self.setup.W_x * (state.to_vector() - predicted.to_vector())))
 
     def sent(self, period: int, knots: np.ndarray) -> None:
         self.commands[period] = np.asarray(knots, dtype=float)
@@ -81,15 +82,15 @@ class AnswerSchedule:
 
     def _flown(self, period: int) -> np.ndarray:
         """The knots the simulator flies in ``period``: the command sent for it, else Delta = 0."""
-        return self.commands.get(period, np.zeros((N_DELTA, self.problem.n_s + 1)))
+        return self.commands.get(period, np.zeros((N_DELTA, self.setup.n_s + 1)))
 
     def _ahead(self, period: int, t0_s: float, state: BodyState) -> Job:
         """Period + 1 from its boundary predicted with the command of ``period`` (Delta = 0 if none)."""
         nxt = period + 1
         try:
-            return Job(nxt, t0_s + self.problem.T_s, predict_boundary(self.problem, state, t0_s, self._flown(period)))
+            return Job(nxt, t0_s + self.setup.T_s, self.setup.predict_boundary(state, t0_s, self._flown(period)))
         except ParameterError as exc:
-            return Job(nxt, t0_s + self.problem.T_s, None, str(exc))
+            return Job(nxt, t0_s + self.setup.T_s, None, str(exc))
 
     def _prediction(self, period: int) -> BodyState | None:
         """The boundary of ``period`` predicted (one rollout, as ``_ahead``) from the previous measured
@@ -98,6 +99,6 @@ class AnswerSchedule:
             return None
         prev, t0_s, state = self.previous
         try:
-            return predict_boundary(self.problem, state, t0_s, self._flown(prev))
+            return self.setup.predict_boundary(state, t0_s, self._flown(prev))
         except ParameterError:
             return None

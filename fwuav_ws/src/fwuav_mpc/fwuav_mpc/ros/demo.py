@@ -28,10 +28,11 @@ from fwuav_sim.model.state import BodyState
 from fwuav_sim.outputs import OutputError, check_dir, finite
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
-from fwuav_sim.scenario import load_scenario, resolve
+from fwuav_sim.scenario import REFERENCE, load_scenario, resolve
 from fwuav_sim.topics import topic
 
-from fwuav_mpc.control.problem import FORMULATIONS, REFERENCE
+from fwuav_mpc.control.controller import ControllerError, ControlSetup, dry_run
+from fwuav_mpc.control.problem import FORMULATIONS
 from fwuav_mpc.control.tracking import reference_rows, tracking_error
 
 #: The plant's sixth control for each MPC formulation (docs/model.md §8): the simulator flies what the MPC predicts.
@@ -59,20 +60,23 @@ def demo_scenario(out: Path, variant: str, periods: int) -> Path:
 
 def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict,
                     real_time_factor: float = 0.0) -> dict:
-    """Recorder, MPC and simulator processes; returns the per-period MPC lines and exit codes.
+    """Recorder, controller node and simulator processes; returns the exit code and log of the
+    simulator. ``mpc_params``: the controller node's parameters (``controller``: the MPC by default).
     real_time_factor 0: lock-step; > 0: the simulator runs free at that pace after the first period's
-    command and the MPC solves one period ahead (docs/model.md §8.3)."""
+    command and the controller answers one period ahead (docs/model.md §8.3)."""
     env = loopback_env(_domain())
     logs = out / "logs"
     logs.mkdir(parents=True)
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
     free = real_time_factor > 0
-    mpc = NodeProcess("fwuav_mpc.ros.mpc_node", {"periods": periods, "reference": REFERENCE[variant], "variant": variant,
-                                             "ahead": free, **mpc_params}, env, logs / "mpc.log")
+    log = "mpc.log" if mpc_params.get("controller", "mpc") == "mpc" else "controller.log"
+    mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": REFERENCE[variant],
+                                                        "variant": variant, "ahead": free, **mpc_params},
+                      env, logs / log)
     procs = [rec, mpc]
     try:
         rec.wait_for("recording to")
-        mpc.wait_for("mpc ready")
+        mpc.wait_for(" ready (")
         budget = float(mpc_params.get("time_budget_s", 600.0))
         sim = NodeProcess("fwuav_sim.ros.sim_node", {
             "scenario": str(scenario), "variant": variant, "periods": periods, "lockstep": not free,
@@ -213,22 +217,39 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 
+def check_controller(spec: str, variant: str, formulation: str) -> str:
+    """The controller spec as the node gets it (a file path made absolute), after a dry run of a
+    controller of the user's in this process (controller.dry_run): ControllerError in one line."""
+    where, sep, name = spec.rpartition(":")
+    if sep and (where.endswith(".py") or "/" in where):
+        spec = f"{Path(where).expanduser().resolve()}:{name}"
+    dry_run(spec, ControlSetup(reference=REFERENCE[variant], variant=variant, sixth_control=SIXTH_CONTROL[formulation]))
+    return spec
+
+
 def main(args) -> int:
     periods = int(args.periods)
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
     out = Path(args.output or Path.cwd() / "runs" / stamp)
-    try:  # a new or empty folder; a non-empty one is refused before any work
+    formulation = getattr(args, "formulation", None) or "paper"
+    try:  # a new or empty folder; a non-empty one is refused before any work, as a controller that fails
         check_dir(out, "-o/--output", empty=True)
+        controller = check_controller(getattr(args, "controller", None) or "mpc", args.variant, formulation)
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
+        return 2
+    except ControllerError as exc:
+        print(f"fwuav demo: --controller {exc}", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
-    mode = f"simulator free-running at {rtf:g}x real time, MPC one period ahead" if rtf > 0 else "MPC in lock-step"
+    who = "MPC" if controller == "mpc" else f"controller {controller}"
+    mode = f"simulator free-running at {rtf:g}x real time, {who} one period ahead" if rtf > 0 else f"{who} in lock-step"
     print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
           f"output {out}", flush=True)
-    mpc_params = {k: v for k, v in (("time_budget_s", args.time_budget), ("max_iterations", args.max_iterations),
+    mpc_params = {k: v for k, v in (("controller", controller), ("time_budget_s", args.time_budget),
+                                    ("max_iterations", args.max_iterations),
                                     ("max_jacobians", args.max_jacobians),
                                     ("formulation", getattr(args, "formulation", None)),
                                     ("weighting", getattr(args, "weighting", None)),
@@ -248,7 +269,7 @@ def main(args) -> int:
     times = [v["solve_time_s"] for v in solves]
     summary = {
         "periods": periods, "variant": variant, "outcome": "stabilised" if ok else "not stabilised",
-        "mode": mode,
+        "controller": controller, "mode": mode,
         "real_time_factor": rtf if rtf > 0 else None,
         "periods_flown_without_their_command": flight.late,
         "outcome_reasons": why, "wall_time_s": wall, "output": str(out), "flapping_period_s": T,
@@ -267,7 +288,7 @@ def main(args) -> int:
     from fwuav_mpc.studies.figures import figure_fig4
 
     figs = figure_fig4(out, flight.ctrl, flight.err_c, flight.free_rows, flight.err_u, flight.X_ref, flight.cmds,
-                       flight.S)
+                       flight.S, "MPC" if controller == "mpc" else controller.rpartition(":")[2])
     print_summary(summary)
     print(f"bag: {out / 'bag'}\nfigures: {', '.join(str(f) for f in figs)}\nsummary: {out / 'summary.json'}")
     if not ok:

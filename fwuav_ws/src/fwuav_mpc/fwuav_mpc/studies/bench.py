@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from fwuav_sim.benchmark import load_average
+from fwuav_sim.outputs import finite
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 
@@ -100,3 +101,95 @@ def mpc_section(args) -> dict:
               "realtime_factor_one_period_ahead_bound": rtf,
               "options": {n: f"weighting {pb.weighting}, {opts!r}" for n, (pb, opts) in cases.items()}}
     return result  # ./fwuav bench --json writes it
+
+
+def controllers_section(args) -> dict:
+    """Every controller of ``--controller`` flown in-process from the paper's initial state (control.loop.fly:
+    the same harness for all), side by side: the weighted error at every boundary and the compute
+    time per period. A measurement, not a test."""
+    import sys
+
+    from fwuav_mpc.control.controller import ControllerError, ControlSetup, make_controller
+    from fwuav_mpc.control.loop import fly
+
+    periods = int(getattr(args, "controller_periods", 6))
+    specs = list(getattr(args, "controllers", ["mpc", "open-loop"]))
+    setup = ControlSetup()
+    print(f"\nControllers in closed loop, {periods} periods from the paper's initial state (in-process, "
+          f"{setup.substeps_per_period} substeps); T = {setup.T_s * 1e3:.1f} ms")
+    runs, loads = {}, [_load()]
+    for spec in specs:
+        try:
+            flight = fly(make_controller(spec, setup), periods)
+        except ControllerError as exc:
+            print(f"fwuav bench: --controller {exc}", file=sys.stderr)
+            raise SystemExit(2) from None
+        t = flight.compute_s
+        runs[spec] = {"errors": flight.padded_errors(periods), "status": flight.status,  # NaN: left the envelope
+                      "compute_median_s": float(np.median(t)) if t else None,
+                      "compute_max_s": float(np.max(t)) if t else None}
+        loads.append(_load())
+    width = max(14, *(len(s) for s in specs))
+    print("\n  weighted error at the boundaries\n  " + f"{'boundary':>8}" + "".join(f" {s:>{width}}" for s in specs))
+    for p in range(periods + 1):
+        print(f"  {str(p) + 'T':>8}" + "".join(f" {runs[s]['errors'][p]:>{width}.4f}" for s in specs))
+    for s in specs:
+        r = runs[s]
+        med, mx = r["compute_median_s"], r["compute_max_s"]
+        print(f"  {s}: compute per period median {med * 1e3:.3f} ms ({med / setup.T_s:.3g} T), max {mx * 1e3:.3f} ms"
+              + (f"; stopped: {r['status']}" if r["status"] else ""))
+    print(f"  load average before / after each flight: {' | '.join(loads)}")
+    for r in runs.values():  # strict JSON: null after the flight left the envelope
+        r["errors"] = [finite(e) for e in r["errors"]]
+    return {"periods": periods, "T_s": setup.T_s, "controllers": runs, "loadavg": loads}
+
+
+def gym_section(args) -> dict:
+    """Steps per second of the Gymnasium environment (one step = one flapping period): the single
+    environment and the vector one with ``--env-batch`` flights, Delta = 0 actions, the flight
+    seconds per wall second that implies; the flights start on the orbit and are reset every 8 periods
+    (inside the envelope: a step that leaves it costs the numpy diagnosis of why). A measurement, not a test."""
+    import time
+
+    import gymnasium as gym
+
+    from fwuav_mpc.envs import ENV_ID  # importing the package registers it
+
+    repeats, N = int(getattr(args, "repeats", 7)), int(getattr(args, "env_batch", 128))
+    env = gym.make(ENV_ID, max_periods=8, scale=0.0)
+    T = env.unwrapped.task.setup.T_s
+    print(f"\nGymnasium environment {ENV_ID}: one step = one period (T = {T * 1e3:.1f} ms, "
+          f"{env.unwrapped.task.setup.substeps_per_period} substeps), Delta = 0, median of {repeats}")
+    loads = [_load()]
+
+    def timed(step, n_steps: int) -> float:
+        step()  # the first call loads the compiled kernel
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for _ in range(n_steps):
+                step()
+            times.append((time.perf_counter() - t0) / n_steps)
+        return float(np.median(times))
+
+    env.reset(seed=0)  # scale 0: the orbit itself, which Delta = 0 follows for ~16 periods
+    a = np.zeros(env.action_space.shape)
+
+    def step_single() -> None:
+        if any(env.step(a)[2:4]):
+            env.reset()
+
+    single = timed(step_single, 5)
+    venv = gym.make_vec(ENV_ID, num_envs=N, vectorization_mode="vector_entry_point", max_periods=8, scale=0.0)
+    venv.reset(seed=0)  # the vector env resets a flight by itself after its 8 periods
+    A = np.zeros((N,) + env.action_space.shape)
+    batch = timed(lambda: venv.step(A), 2)
+    loads.append(_load())
+    out = {"T_s": T, "single_steps_per_s": 1.0 / single, "single_realtime_factor": T / single,
+           f"batch{N}_steps_per_s": N / batch, f"batch{N}_realtime_factor": N * T / batch, "batch": N,
+           "loadavg": loads}
+    print(f"  single: {1.0 / single:.0f} steps/s ({single * 1e3:.2f} ms per period, {T / single:.1f} s of flight per s)")
+    print(f"  vector, {N} flights: {N / batch:.0f} steps/s ({batch * 1e3:.1f} ms per batched step, "
+          f"{N * T / batch:.1f} s of flight per s)")
+    print(f"  load average before / after: {' | '.join(loads)}")
+    return out

@@ -16,6 +16,7 @@ it can never bind in a campaign (docs/model.md §8.1).
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -26,16 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_mpc.control.problem import REFERENCE, WEIGHTINGS
+from fwuav_sim.scenario import REFERENCE
+
+from fwuav_mpc.control.perturbation import MPC_STUDY_BLOCKS, draw, perturbed_state
+from fwuav_mpc.control.problem import WEIGHTINGS
 from fwuav_mpc.studies.campaign_figures import write_outputs
 
-CONTROLLERS = ("mpc", "open-loop")
 BLOCKS = ("x", "theta", "x_dot", "Omega")
 PERTURBATION_COLUMNS = [f"d{b}_{i}" for b in BLOCKS for i in range(3)]
 WALL_COLUMNS = ("solve_time_median_s", "solve_time_max_s")  #: wall-clock measurements: not compared
 TABLE, PARTS, CONFIG = "runs.parquet", "parts", "campaign.json"
-#: The MPC study's per-block sizes: 0.025 m, 0.25 rad, 0.1 m/s, 1 rad/s.
-MPC_STUDY_BLOCKS = (0.025, 0.25, 0.1, 1.0)
 HUGE_BUDGET_S = 1e9
 
 
@@ -74,7 +75,8 @@ class CampaignConfig:
     tolerance: float  #: stabilised: weighted error at the last boundary <= tolerance
     mpc_iterations: int
     weighting: str = WEIGHTINGS[0]  #: the MPC cost's knot weights (problem.py)
-    mpc_solver: str = ""  #: the MPC's SolverOptions as sorted JSON (solver_settings); "" open loop
+    mpc_solver: str = ""  #: the MPC's SolverOptions as sorted JSON (solver_settings); "" another controller
+    controller_source: str = ""  #: sha256 of a MODULE:CLASS / file.py:CLASS controller's file ("" built in)
 
     def to_json(self) -> dict:
         d = asdict(self)
@@ -117,14 +119,31 @@ def orbit_block_maxima(variant: str) -> tuple[float, float, float, float]:
     return (0.2 * mx(tr.x), float(np.deg2rad(2.86)), 0.05 * mx(tr.x_dot), 0.05 * mx(tr.Omega))
 
 
+def controller_spec(spec: str) -> tuple[str, str]:
+    """(spec with a file path made absolute, sha256 of the controller's source file or "" for a
+    built-in one); CampaignError if it does not load (controller.load_controller)."""
+    from fwuav_mpc.control.controller import BUILT_IN, ControllerError, load_controller
+
+    if spec in BUILT_IN:
+        return spec, ""
+    where, _, name = spec.rpartition(":")
+    if where.endswith(".py") or "/" in where:
+        spec = f"{Path(where).expanduser().resolve()}:{name}"
+    try:
+        cls = load_controller(spec)
+    except ControllerError as exc:
+        raise CampaignError(f"--controller {exc}") from None
+    source = sys.modules[cls.__module__].__file__
+    return spec, hashlib.sha256(Path(source).read_bytes()).hexdigest() if source else ""
+
+
 def make_config(preset: str, scales=None, periods: int = 12, controller: str = "mpc", variant: str = "paper",
                 seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
                 weighting: str = WEIGHTINGS[0]) -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
     if preset not in PRESETS:
         raise CampaignError(f"--preset {preset!r}: unknown (known: {', '.join(PRESETS)})")
-    if controller not in CONTROLLERS:
-        raise CampaignError(f"--controller {controller!r}: expected one of {', '.join(CONTROLLERS)}")
+    controller, source = controller_spec(controller)
     if variant not in REFERENCE:
         raise CampaignError(f"--variant {variant!r}: expected one of {', '.join(REFERENCE)}")
     scales = tuple(float(s) for s in (PRESETS[preset].scales if not scales else scales))
@@ -145,93 +164,85 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
         raise CampaignError(f"--weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
-                          float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations))
+                          float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations),
+                          source)
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
 
 def perturbation(seed: int, run_id: int, block_sizes, scale: float) -> np.ndarray:
     """(12,) dx [m], dtheta [rad], dx_dot [m/s], dOmega [rad/s] of one run, from (seed, run id) only."""
-    rng = np.random.default_rng(np.random.SeedSequence([seed, run_id]))
-    out = []
-    for size in block_sizes:
-        d = rng.uniform(-1.0, 1.0, 3)
-        d = d / np.linalg.norm(d)
-        out.append(d * rng.uniform(0.0, 1.0) * size * scale)
-    return np.concatenate(out)
-
-
-def perturbed_state(state0, d: np.ndarray):
-    """x_d + dx, R_d exp(dtheta^), x_dot_d + dx_dot, Omega_d + dOmega (batch 1)."""
-    from fwuav_sim.model.lie import expm_so3
-    from fwuav_sim.model.state import BodyState
-
-    return BodyState(state0.x + d[0:3], state0.R @ expm_so3(d[3:6])[None], state0.x_dot + d[6:9],
-                     state0.Omega + d[9:12])
+    return draw(np.random.default_rng(np.random.SeedSequence([seed, run_id])), block_sizes, scale)
 
 
 _CACHE: dict = {}
 
 
-def _reference(variant: str, weighting: str, mpc_solver: str):
-    """(orbit scenario, problem, solver) per worker process, built once; the solver from the
-    campaign's recorded settings (solver_settings)."""
-    key = (variant, weighting, mpc_solver)
+def _setup(cfg: CampaignConfig):
+    """The controllers' setup of a campaign: the variant's reference orbit at its own substeps."""
+    from fwuav_sim.scenario import load_scenario
+
+    from fwuav_mpc.control.controller import ControlSetup
+
+    orbit = load_scenario(REFERENCE[cfg.variant])
+    return orbit, ControlSetup(reference=REFERENCE[cfg.variant], variant=cfg.variant,
+                               substeps_per_period=orbit.substeps_per_period)
+
+
+def _controller(cfg: CampaignConfig):
+    """(reference orbit, controller) per worker process, built once per campaign setting; the MPC
+    from the campaign's recorded solver settings (solver_settings). Reset before every run."""
+    key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver)
     if key not in _CACHE:
-        from fwuav_sim.scenario import load_scenario
+        from fwuav_mpc.control.controller import make_controller
+        from fwuav_mpc.control.solver import SolverOptions
 
-        from fwuav_mpc.control.solver import MpcSolver, SolverOptions
-        from fwuav_mpc.control.problem import problem_from
-
-        orbit = load_scenario(REFERENCE[variant])
-        problem = problem_from(orbit, weighting=weighting)
-        options = SolverOptions(**json.loads(mpc_solver)) if mpc_solver else SolverOptions()
-        solver = MpcSolver(problem, options)
-        _CACHE[key] = (orbit, problem, solver)
+        orbit, setup = _setup(cfg)
+        options = {}
+        if cfg.controller == "mpc":
+            options = {"weighting": cfg.weighting,
+                       "options": SolverOptions(**json.loads(cfg.mpc_solver)) if cfg.mpc_solver else SolverOptions()}
+        _CACHE[key] = (orbit, make_controller(cfg.controller, setup, **options))
     return _CACHE[key]
+
+
+def check_controller(cfg: CampaignConfig) -> None:
+    """A controller of the user's is built and asked for one period here, before any worker starts
+    (controller.dry_run); CampaignError in one line if it fails."""
+    from fwuav_mpc.control.controller import ControllerError, dry_run
+
+    try:
+        dry_run(cfg.controller, _setup(cfg)[1])
+    except ControllerError as exc:
+        raise CampaignError(f"--controller {exc}") from None
 
 
 def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     """One run: the table row (a dict of plain Python values). Pure in (config, run id)."""
-    from fwuav_sim.session import Session, SimSettings
-
-    from fwuav_mpc.control.problem import first_period_knots, shifted, weighted_error
+    from fwuav_mpc.control.loop import fly
 
     cfg, run_id = item
-    orbit, problem, solver = _reference(cfg.variant, cfg.weighting, cfg.mpc_solver)
+    orbit, controller = _controller(cfg)
+    controller.reset()
     k = run_id % len(cfg.scales)
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)
-    session = Session(replace(orbit, state0=perturbed_state(orbit.state0, d)),
-                      SimSettings(substeps_per_period=orbit.substeps_per_period))
-    errors = [float(weighted_error(problem, session.state, session.period_start_s)[0])]
-    times, iterations, unsuccessful, dmin, dmax, z, status = [], 0, 0, 0.0, 0.0, None, None
-    for _ in range(cfg.periods):
-        knots = None
-        if cfg.controller == "mpc":
-            r = solver.solve(session.state, session.period_start_s, None if z is None else shifted(problem, z))
-            z, knots = r.z, first_period_knots(problem, r.z)
-            times.append(r.solve_time_s)
-            iterations += r.iterations
-            unsuccessful += int(not r.success)
-            dmin, dmax = min(dmin, float(knots.min())), max(dmax, float(knots.max()))
-        out = session.fly_period(knots)
-        if out.status is not None:
-            status = f"period {out.period_index}: {out.status}"
-            break
-        errors.append(float(weighted_error(problem, session.state, session.period_start_s)[0]))
-    flown = len(errors) - 1
-    errors += [math.nan] * (cfg.periods + 1 - len(errors))
-    outcome = ("left_envelope" if status is not None
+    flight = fly(controller, cfg.periods, replace(orbit, state0=perturbed_state(orbit.state0, d)))
+    errors = flight.padded_errors(cfg.periods)
+    deltas = [c.delta for c in flight.commands]
+    outcome = ("left_envelope" if flight.status is not None
                else "stabilised" if errors[-1] <= cfg.tolerance else "not_stabilised")
+    times = flight.compute_s
     row = {"run_id": run_id, "seed": cfg.seed, "scale_index": k, "scale": scale}
     row.update({c: float(v) for c, v in zip(PERTURBATION_COLUMNS, d)})
     row.update({"error": errors, "initial_error": errors[0], "final_error": errors[-1], "outcome": outcome,
-                "periods_flown": flown, "status": status,
+                "periods_flown": flight.periods_flown, "status": flight.status,
                 "solve_time_median_s": float(np.median(times)) if times else math.nan,
                 "solve_time_max_s": float(np.max(times)) if times else math.nan,
-                "solver_iterations": iterations, "solver_unsuccessful": unsuccessful,
-                "delta_min_rad": dmin, "delta_max_rad": dmax})
+                "solver_iterations": sum(int(c.iterations) for c in flight.commands),
+                "solver_unsuccessful": sum(int(not c.success) for c in flight.commands),
+                "delta_min_rad": min([0.0] + [float(x.min()) for x in deltas]),
+                "delta_max_rad": max([0.0] + [float(x.max()) for x in deltas])})
     return row
 
 

@@ -56,9 +56,10 @@ def _components(ax, t_ms, e, names, title, unit, boundaries_ms):
 
 
 def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.ndarray, X_ref: np.ndarray,
-                cmds: list, S: int) -> list[Path]:
+                cmds: list, S: int, controller: str = "MPC") -> list[Path]:
     """ctrl, free: arrays t, x, R, x_dot, Omega of the controlled (recorded) and uncontrolled runs;
-    err_c, err_u their weighted errors; X_ref (S, 18) the orbit; cmds the recorded commands.
+    err_c, err_u their weighted errors; X_ref (S, 18) the orbit; cmds the recorded commands;
+    controller: its name in the titles and legends.
 
     fig4_mpc: one row per error (position [mm], attitude [deg], velocity [m/s], angular velocity
     [rad/s]), the controlled flight on the left and the uncontrolled one on the right (own scales:
@@ -76,7 +77,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     bounds_ms = t_ms[::S]
     fig, ax = plt.subplots(5, 2, figsize=(13, 17), sharex="col")
     for i, (key, label, unit, names) in enumerate(ROWS):
-        _components(ax[i, 0], t_ms, ec[key], names, f"({'abcd'[i]}) {label}: controlled (MPC)", unit, bounds_ms)
+        _components(ax[i, 0], t_ms, ec[key], names, f"({'abcd'[i]}) {label}: controlled ({controller})", unit, bounds_ms)
         _components(ax[i, 1], tf_ms, ef[key], names, f"({'abcd'[i]}') {label}: uncontrolled", unit,
                     tf_ms[::S])
     a = ax[4, 0]
@@ -91,7 +92,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     if cmds:
         a.legend(fontsize=8, ncol=3)
     a = ax[4, 1]
-    a.semilogy(t_ms, err_c, color="C0", label="controlled (MPC)")
+    a.semilogy(t_ms, err_c, color="C0", label=f"controlled ({controller})")
     a.semilogy(tf_ms, err_u, color="C3", ls="--", label="uncontrolled")
     a.semilogy(bounds_ms, err_c[::S], "o", color="C0", ms=4, label="controlled, period boundaries")
     a.set_ylabel(r"$\|W_x \circ (X - X_d)\|$ [-]")
@@ -100,7 +101,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     a.legend(fontsize=8)
     for a in ax[4]:
         a.set_xlabel("t [ms]")
-    fig.suptitle("Fig. 4: MPC from the paper's initial state; grey lines: period boundaries", y=0.995)
+    fig.suptitle(f"Fig. 4: {controller} from the paper's initial state; grey lines: period boundaries", y=0.995)
     fig.tight_layout()
     paths = [out / "fig4_mpc.png", out / "fig4_mpc.svg"]
     for p in paths:
@@ -108,7 +109,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 4))
-    ax.semilogy(t_ms, err_c, color="C0", label="controlled (MPC)")
+    ax.semilogy(t_ms, err_c, color="C0", label=f"controlled ({controller})")
     ax.semilogy(tf_ms, err_u, color="C3", ls="--", label="uncontrolled")
     ax.semilogy(bounds_ms, err_c[::S], "o", color="C0")
     ax.set_xlabel("t [ms]")

@@ -10,8 +10,8 @@ import argparse
 from fwuav_sim.verb import count, ranged
 
 NAME = "bench"
-HELP = "benchmark the flight model, the simulator node + recorder and the MPC"
-SECTIONS = ("model", "node", "mpc", "realtime")
+HELP = "benchmark the flight model, the simulator node + recorder, the MPC, any controller and the Gymnasium env"
+SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "gym")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,6 +33,13 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="realtime section: real-time factors of the free-running closed loop over DDS "
                              "(default 0.05 0.1 0.15 0.2)")
     parser.add_argument("--rt-periods", type=count(1), default=6, help="realtime section: periods per run (default 6)")
+    parser.add_argument("--controller", nargs="+", default=["mpc", "open-loop"], metavar="SPEC", dest="controllers",
+                        help="controllers section: the controllers flown in-process from the paper's initial state, "
+                             "side by side (mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default mpc open-loop)")
+    parser.add_argument("--controller-periods", type=count(1), default=6,
+                        help="controllers section: periods per flight (default 6)")
+    parser.add_argument("--env-batch", type=count(1), default=128,
+                        help="gym section: flights of the vector environment (default 128)")
     parser.add_argument("--memory-periods", type=count(0), default=1000,
                         help="periods of messages for the recorder-memory run (0: skip)")
     parser.add_argument("--json", metavar="FILE",
@@ -44,11 +51,13 @@ def main(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
-    from fwuav_mpc.studies.bench import mpc_section, realtime_section
+    from fwuav_mpc.ros.realtime_bench import realtime_section
+    from fwuav_mpc.studies.bench import controllers_section, gym_section, mpc_section
     from fwuav_sim.benchmark import model_section
     from fwuav_sim.ros.bench_node import node_section
 
-    sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section}
+    sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section,
+                "controllers": controllers_section, "gym": gym_section}
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}
     if args.json:

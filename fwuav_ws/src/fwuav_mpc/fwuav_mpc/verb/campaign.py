@@ -17,7 +17,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scales", type=float, nargs="+", metavar="S",
                         help="perturbation scales, multiplying the preset's block sizes (default: the preset's)")
     parser.add_argument("--periods", type=int, default=12, help="flapping periods per run (default 12)")
-    parser.add_argument("--controller", default="mpc", help="mpc (default) or open-loop (Delta = 0)")
+    parser.add_argument("--controller", default="mpc", metavar="SPEC",
+                        help="mpc (default), open-loop (Delta = 0), MODULE:CLASS or path/to/file.py:CLASS "
+                             "(docs/controllers.md)")
     parser.add_argument("--variant", default="paper", help="model variant: paper (default) or consistent")
     parser.add_argument("--seed", type=int, default=0, help="campaign seed; run r draws from SeedSequence([seed, r])")
     parser.add_argument("--preset", default="small", help="block sizes and default scales: small (default), "
@@ -41,7 +43,8 @@ def main(args: argparse.Namespace) -> int:
     import sys
     from pathlib import Path
 
-    from fwuav_mpc.studies.campaign import CampaignError, check_dir, make_config, prepare_dir, run_campaign
+    from fwuav_mpc.studies.campaign import (CampaignError, check_controller, check_dir, make_config, prepare_dir,
+                                              run_campaign)
     from fwuav_sim.engine import Engine, EngineError, check_address
 
     engine = None
@@ -56,6 +59,7 @@ def main(args: argparse.Namespace) -> int:
                           args.tolerance, args.mpc_iterations, args.weighting)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
+        check_controller(cfg)
         engine = Engine(workers=args.workers, scheduler=args.scheduler, connect_timeout_s=10.0)
         engine.start()  # an unreachable scheduler is refused here, before DIR is touched
         prepare_dir(out, cfg, args.runs)

@@ -6,7 +6,7 @@ import argparse
 from fwuav_sim.verb import ranged
 
 NAME = "demo"
-HELP = "the paper's closed loop: sim + MPC + recorder, figures and a summary"
+HELP = "the paper's closed loop: sim + MPC (or --controller) + recorder, figures and a summary"
 DESCRIPTION = ("Flies the paper's initial state with MPC (in lock-step, or with --real-time-factor against a "
                "free-running simulator, the MPC one period ahead) and without control; writes the bag, the Fig. 4 "
                "figures and summary.json into runs/<timestamp>/. Exits 1 if the flight was not stabilised (last "
@@ -36,6 +36,9 @@ weighting = one_of(WEIGHTINGS)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--controller", default="mpc", metavar="SPEC",
+                        help="the controller: mpc (default), open-loop, MODULE:CLASS or path/to/file.py:CLASS "
+                             "(docs/controllers.md); the MPC options below apply to mpc only")
     parser.add_argument("--periods", type=ranged(int, 1, 1000), default=3,
                         help="flapping periods to fly, 1..1000 (default 3)")
     parser.add_argument("--max-iterations", type=ranged(int, 0, 10_000), default=None,

@@ -7,7 +7,8 @@ import importlib
 
 import numpy as np
 from builtin_interfaces.msg import Time
-from fwuav_msgs.msg import BodyState, ControllerStatus, Diagnostics, TrackingError, WingKinematicsCommand, WingState
+from fwuav_msgs.msg import (BodyState, ControllerStatus, Diagnostics, SimulatorInfo, TrackingError,
+                            WingKinematicsCommand, WingState)
 from geometry_msgs.msg import Point, Vector3
 from nav_msgs.msg import Odometry
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -23,7 +24,7 @@ from fwuav_sim.topics import BODY_FRAME, INERTIAL_FRAME
 
 _CLASSES = {"body_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
-            "tracking_error": TrackingError, "clock": Clock}
+            "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -64,6 +65,12 @@ def status_message(period_index: int, stamp_s: float, solve_time_s: float, itera
                               cost=float(cost), cost_at_zero=float(cost_at_zero), success=bool(success), message=message)
     status.header.stamp = stamp(stamp_s)
     return status
+
+
+def simulator_info_message(contract: dict, stamp_s: float) -> SimulatorInfo:
+    """/fwuav/simulator_info from the simulator's contract (session.contract)."""
+    msg = SimulatorInfo(header=Header(stamp=stamp(stamp_s), frame_id=INERTIAL_FRAME), **contract)
+    return msg
 
 
 def tracking_error_message(state_msg: BodyState, position_m, attitude_rad, velocity_mps, angular_velocity_radps,

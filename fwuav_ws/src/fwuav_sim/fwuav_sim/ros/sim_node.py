@@ -20,12 +20,14 @@ from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, butterfly
 from fwuav_sim.model.kinematics import joint_motion
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.scenario import ScenarioError, load_scenario, with_variant
+from fwuav_sim.scenario import ScenarioError, load_scenario, reference_of, with_variant
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
-                               command_slot, settings_from)
+                               command_slot, contract, settings_from, startup_line)
 
 PARAMS = [
     Param("scenario", "hover_abdomen", "scenario YAML file or shipped name: initial state, hover kinematics, model"),
+    Param("reference", "", "the reference hover orbit X_d named on /fwuav/simulator_info; empty: the shipped orbit "
+          "whose variant and kinematics the scenario flies, if any"),
     Param("variant", "", "aerodynamic model variant (paper | consistent); empty: the scenario's"),
     Param("substeps_per_period", 100, "integrator steps per flapping period", RANGES["substeps_per_period"]),
     Param("periods", 0, "flapping periods to fly; 0 = until stopped", RANGES["periods"]),
@@ -46,7 +48,7 @@ PARAMS = [
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
 ]
-NODE_KEYS = ("scenario", "variant", "wait_for_subscribers", "startup_timeout_s")  # not SimSettings fields
+NODE_KEYS = ("scenario", "reference", "variant", "wait_for_subscribers", "startup_timeout_s")  # not SimSettings fields
 
 
 class SimNode(Node):
@@ -71,6 +73,9 @@ class SimNode(Node):
         self.command_topic = self.resolve_topic_name(topic)
         self.create_subscription(msg_type, topic, self._on_command, ros_io.QOS["command"])
         self.lockstep = LockStep(self.settings, self.command_topic)
+        reference = values["reference"] or reference_of(scenario)
+        self.contract = contract(self.settings, scenario, values["scenario"], reference)
+        self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
 
@@ -146,6 +151,7 @@ class SimNode(Node):
     def run(self, stop) -> int:
         S, periods = self.settings.substeps_per_period, self.settings.periods
         pace = self.settings.real_time_factor if not self.settings.lockstep else 0.0
+        self.get_logger().info(startup_line(self.settings, self.session.T_s, self.command_topic))
         self.wait_for_subscribers(stop)
         if not self.wait_for_controller(stop):
             return 3

@@ -1,0 +1,38 @@
+"""A linear feedback on the Poincaré map of the hover orbit: a real baseline in ~40 lines.
+
+At each period boundary u = -K dx, with dx the boundary's tangent error (x, log R, x_dot, Omega
+against the orbit) and K = (B^T W^2 B + lam I)^-1 B^T W^2 A the one-period least-squares gain of
+the map's Jacobians A, B (central differences of the batched model, computed once and cached).
+Its cost per period is one 54 x 12 product. Run it (docs/controllers.md):
+
+    ./fwuav demo --controller examples/poincare_feedback.py:PoincareFeedback
+    ./fwuav campaign --controller examples/poincare_feedback.py:PoincareFeedback --runs 60 -o runs/pf60
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from fwuav_mpc.control.controller import Command, Controller, ControlSetup
+from fwuav_mpc.control.poincare import cached_jacobians, least_squares_gain, tangent_error
+
+
+class PoincareFeedback(Controller):
+    """u = -K dx at every boundary, |u| clipped to ``bound_rad``."""
+
+    def __init__(self, setup: ControlSetup, lam: float = 1.0, bound_rad: float = 0.2) -> None:
+        super().__init__(setup)
+        A, B = cached_jacobians(setup)
+        self.K = least_squares_gain(A, B, lam)
+        self.bound_rad = min(bound_rad, setup.delta_bound_rad)
+
+    def compute(self, boundary) -> Command:
+        dx = tangent_error(self.setup, boundary.state)[0]
+        u = np.clip(-self.K @ dx, -self.bound_rad, self.bound_rad)
+        return Command(self.setup.knots_from_interior(u), message=f"linear Poincare feedback, |dx| {np.linalg.norm(dx):.3g}")
+
+
+if __name__ == "__main__":  # (a) offline, through the Python API
+    from fwuav_mpc.control.loop import fly
+
+    flight = fly(PoincareFeedback(ControlSetup()), periods=6)
+    print("weighted error at the boundaries:", " ".join(f"{e:.4f}" for e in flight.errors))

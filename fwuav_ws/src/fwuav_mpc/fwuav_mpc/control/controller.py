@@ -1,0 +1,327 @@
+"""The controller interface: one small contract, many controllers, the same harness for all. No ROS.
+
+A controller is told the timing contract and the reference once (``ControlSetup``), then maps the
+state at each period boundary (``Boundary``) to the Delta schedule of the period that starts there:
+``compute(boundary) -> (6, n_s + 1) knots [rad]`` (or a ``Command`` that also carries its cost and
+status), piecewise linear in time, zero at both boundary knots (docs/model.md §8). The demo, the
+campaign, the bench, the controller node and the Gymnasium environment all drive a controller
+through this one method (docs/controllers.md). Built in: ``mpc`` (MpcController), ``open-loop``
+(OpenLoop); any other class is named ``MODULE:CLASS`` or ``path/to/file.py:CLASS``.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import math
+import sys
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+
+from fwuav_sim.model.kinematics import N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.state import BodyState
+from fwuav_sim.scenario import REFERENCE, Scenario, load_scenario, with_variant
+
+from fwuav_mpc.control.problem import W_X, first_period_knots, problem_from, shifted
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions
+
+#: |Delta| accepted as zero at a boundary knot, as the simulator accepts it (fwuav_sim.session).
+BOUNDARY_TOL_RAD = 1e-12
+#: The MPC formulation that applies the sixth control where the simulator does (docs/model.md §8).
+FORMULATION_OF = {"psi_0": "paper", "psi_m": "authors"}
+
+
+class ControllerError(ValueError):
+    """A controller cannot be loaded, built or used: one line that starts with its name (the caller puts
+    the flag or parameter in front, e.g. "--controller x.py:C: ...")."""
+
+
+@dataclass(frozen=True)
+class ControlSetup:
+    """What every controller is told once, before the first period: the simulator's timing
+    contract (what /fwuav/simulator_info publishes) and the reference orbit X_d.
+
+    reference: shipped hover-orbit name or scenario path; X_d and the hover kinematics.
+    variant: aerodynamics of the plant, ``paper`` or ``consistent`` ("": the reference's own).
+    substeps_per_period: the simulator's integrator steps per period.
+    n_s: knot intervals per period of a command. sixth_control: what the sixth Delta acts on.
+    delta_bound_rad: the largest |Delta| the simulator accepts [rad].
+    """
+
+    reference: str = REFERENCE["paper"]
+    variant: str = "paper"
+    substeps_per_period: int = 100
+    n_s: int = 10
+    sixth_control: str = "psi_0"
+    delta_bound_rad: float = 0.5
+
+    def __post_init__(self) -> None:
+        if self.variant not in ("", "paper", "consistent"):
+            raise ParameterError(f"variant: must be paper or consistent, got {self.variant!r}")
+        if not (isinstance(self.n_s, int) and 1 <= self.n_s <= 1000):
+            raise ParameterError(f"n_s: must be an integer in [1, 1000], got {self.n_s!r}")
+        if not (isinstance(self.substeps_per_period, int) and self.substeps_per_period >= 1
+                and self.substeps_per_period % self.n_s == 0):
+            raise ParameterError(f"substeps_per_period: must be a positive multiple of n_s ({self.n_s}), "
+                                 f"got {self.substeps_per_period!r}")
+        if self.sixth_control not in SIXTH_CONTROL_TARGETS:
+            raise ParameterError(f"sixth_control: must be one of {', '.join(SIXTH_CONTROL_TARGETS)}, "
+                                 f"got {self.sixth_control!r}")
+        if not (0.0 < self.delta_bound_rad <= 1.5):
+            raise ParameterError(f"delta_bound_rad: must be in (0, 1.5] rad, got {self.delta_bound_rad!r}")
+
+    @cached_property
+    def orbit(self) -> Scenario:
+        """The reference hover orbit, with the plant's variant."""
+        orbit = load_scenario(self.reference)
+        return with_variant(orbit, self.variant) if self.variant else orbit
+
+    @property
+    def T_s(self) -> float:
+        """The flapping period T = 1/f [s]."""
+        return float(self.orbit.kinematics.T)
+
+    @property
+    def f_hz(self) -> float:
+        return 1.0 / self.T_s
+
+    @property
+    def W_x(self) -> np.ndarray:
+        """The state weights of the weighted error (18,), docs/model.md §8."""
+        return W_X
+
+    def knot_times_s(self, period: int) -> np.ndarray:
+        """(n_s + 1,) the knot times [s] of a command for ``period``, as the simulator checks them."""
+        return period * self.T_s + np.arange(self.n_s + 1) * (self.T_s / self.n_s)
+
+    @cached_property
+    def X_ref(self) -> np.ndarray:
+        """(substeps_per_period, 18) the reference at every substep of one period (row 0: a boundary)."""
+        tr = simulate(self.orbit.model, self.orbit.kinematics, self.orbit.state0, 1, self.substeps_per_period)
+        return tr.rows_of(0).to_vector()[: self.substeps_per_period]
+
+    def boundary(self, period: int, t_s: float, state: BodyState) -> "Boundary":
+        """The Boundary a controller is given at the start of ``period``."""
+        return Boundary(period, float(t_s), state, state.to_vector()[0] - self.X_ref[0])
+
+    def weighted_error(self, state: BodyState) -> float:
+        """||W_x o (X - X_d)|| of a boundary state (batch 1): the paper's figure of merit."""
+        return float(np.linalg.norm(W_X * (state.to_vector() - self.X_ref[0]), axis=-1)[0])
+
+    def predict_boundary(self, state: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
+        """The next boundary state after one period flown from ``state`` with ``knots`` (6, n_s + 1)
+        by the plant model (the reference's model, these substeps and sixth control); ParameterError
+        if the flight leaves the envelope. What a controller one period ahead starts from."""
+        delta = DeltaSchedule(np.asarray(knots, dtype=float)[None], t0_s, self.T_s / self.n_s, self.sixth_control)
+        orbit = self.orbit
+        traj = simulate(orbit.model, orbit.kinematics, state, 1, self.substeps_per_period, delta=delta,
+                        t0_s=t0_s, envelope=orbit.envelope)
+        if traj.status[0] is not None:
+            raise ParameterError(f"prediction of the next boundary: {traj.status[0]}")
+        return traj.state_at(self.substeps_per_period)
+
+    def zero_knots(self) -> np.ndarray:
+        """Delta = 0 for one period, (6, n_s + 1)."""
+        return np.zeros((N_DELTA, self.n_s + 1))
+
+    def knots_from_interior(self, u: np.ndarray) -> np.ndarray:
+        """(6, n_s + 1) knots from the interior values u, (6, n_s - 1) or flat 6 (n_s - 1) in that
+        order; the boundary knots are 0."""
+        knots = self.zero_knots()
+        knots[:, 1:-1] = np.asarray(u, dtype=float).reshape(N_DELTA, self.n_s - 1)
+        return knots
+
+
+class Boundary(NamedTuple):
+    """What a controller sees at the start of a period.
+
+    period: the index of the period about to be flown; t_s: its start (simulation time) [s];
+    state: the measured body state (batch 1); error: X - X_d, the 18-vector error against the
+    reference at the boundary (docs/model.md §1: x, R column-major, x_dot, Omega).
+    """
+
+    period: int
+    t_s: float
+    state: BodyState
+    error: np.ndarray
+
+
+class Command(NamedTuple):
+    """A controller's answer for one period: the knots (6, n_s + 1) [rad] and what it reports in
+    /fwuav/controller_status (cost, cost at Delta = 0, iterations, success, message)."""
+
+    delta: np.ndarray
+    cost: float = math.nan
+    cost_at_zero: float = math.nan
+    iterations: int = 0
+    success: bool = True
+    message: str = "ok"
+
+
+class Controller(ABC):
+    """The interface: subclass it and implement ``compute`` (docs/controllers.md)."""
+
+    def __init__(self, setup: ControlSetup) -> None:
+        self.setup = setup
+
+    @abstractmethod
+    def compute(self, boundary: Boundary) -> np.ndarray | Command:
+        """The Delta knots (6, n_s + 1) [rad] of the period starting at ``boundary``, or a Command."""
+
+    def reset(self) -> None:
+        """Forget what was kept between periods, before a new flight (default: nothing kept)."""
+
+
+class OpenLoop(Controller):
+    """Delta = 0 every period: the hover kinematics as they are."""
+
+    def compute(self, boundary: Boundary) -> Command:
+        return Command(self.setup.zero_knots(), message="open loop: Delta = 0")
+
+
+class MpcController(Controller):
+    """The paper's MPC (control/problem.py, control/solver.py): every period it solves the horizon from
+    the boundary, warm-started with its previous solution shifted by one period, and applies the first
+    period. ``formulation`` defaults to the one whose sixth control the simulator applies."""
+
+    def __init__(self, setup: ControlSetup, options: SolverOptions | None = None, weighting: str = "boundaries",
+                 formulation: str | None = None, horizon_periods: int = 2,
+                 delta_bound_rad: float | None = None) -> None:
+        super().__init__(setup)
+        self.problem = problem_from(setup.orbit, n_s=setup.n_s, substeps_per_period=setup.substeps_per_period,
+                                    horizon_periods=horizon_periods, weighting=weighting,
+                                    formulation=formulation or FORMULATION_OF[setup.sixth_control],
+                                    delta_bound_rad=delta_bound_rad)
+        if self.problem.sixth != setup.sixth_control:
+            raise ParameterError(f"formulation: {self.problem.formulation} puts the sixth control on "
+                                 f"{self.problem.sixth}, the simulator on {setup.sixth_control}")
+        self.solver = MpcSolver(self.problem, options)
+        self.z: np.ndarray | None = None
+
+    def reset(self) -> None:
+        self.z = None
+
+    def compute(self, boundary: Boundary) -> Command:
+        z_init = None if self.z is None else shifted(self.problem, self.z)
+        r = self.solver.solve(boundary.state, boundary.t_s, z_init)
+        self.z = r.z
+        message = f"{r.message}; {r.jacobians} Jacobians, {r.rollouts} rollouts"
+        return Command(first_period_knots(self.problem, r.z), r.cost, r.cost_at_zero, r.iterations, r.success,
+                       message)
+
+
+def _one_line(exc: BaseException) -> str:
+    return f"{type(exc).__name__}: {' '.join(str(exc).split())}"
+
+
+#: The controllers named by a word; any other is MODULE:CLASS or path/to/file.py:CLASS.
+BUILT_IN: dict[str, type] = {"mpc": MpcController, "open-loop": OpenLoop}
+
+
+def _module_of(spec: str, where: str):
+    """The module of a MODULE:CLASS or file.py:CLASS spec (imported once per process)."""
+    if where.endswith(".py") or "/" in where:
+        path = Path(where).expanduser().resolve()
+        if not path.is_file():
+            raise ControllerError(f"{spec}: no such file {where}")
+        name = f"fwuav_user_controller_{abs(hash(str(path)))}"
+        if name not in sys.modules:
+            loader_spec = importlib.util.spec_from_file_location(name, path)
+            module = importlib.util.module_from_spec(loader_spec)
+            sys.modules[name] = module
+            try:
+                loader_spec.loader.exec_module(module)
+            except BaseException:
+                del sys.modules[name]
+                raise
+        return sys.modules[name]
+    return importlib.import_module(where)
+
+
+def load_controller(spec: str) -> type:
+    """The controller class named by ``spec``: a built-in name (BUILT_IN), ``MODULE:CLASS`` (MODULE on
+    the Python path) or ``path/to/file.py:CLASS``. ControllerError (one line) if it cannot be
+    imported or is not a controller class (a class with a ``compute`` method)."""
+    if spec in BUILT_IN:
+        return BUILT_IN[spec]
+    where, sep, cls_name = spec.rpartition(":")
+    if not sep or not where or not cls_name:
+        raise ControllerError(f"{spec!r}: expected one of {', '.join(BUILT_IN)}, MODULE:CLASS or "
+                              f"path/to/file.py:CLASS")
+    try:
+        module = _module_of(spec, where)
+    except ControllerError:
+        raise
+    except Exception as exc:  # a user's module: whatever it raises on import is reported in one line
+        raise ControllerError(f"{spec}: cannot import {where} ({_one_line(exc)})") from None
+    cls = getattr(module, cls_name, None)
+    if cls is None:
+        raise ControllerError(f"{spec}: {where} has no {cls_name}")
+    if not isinstance(cls, type) or not callable(getattr(cls, "compute", None)):
+        raise ControllerError(f"{spec}: {cls_name} is not a controller (a class with a compute(boundary) "
+                              f"method, e.g. a subclass of fwuav_mpc.control.controller.Controller)")
+    return cls
+
+
+def make_controller(spec: str, setup: ControlSetup, **options) -> Controller:
+    """An instance of the controller ``spec`` for ``setup``; ``options`` go to its constructor."""
+    cls = load_controller(spec)
+    try:
+        return cls(setup, **options)
+    except (ControllerError, ParameterError):
+        raise
+    except Exception as exc:
+        raise ControllerError(f"{spec}: {cls.__name__}(setup) failed ({_one_line(exc)})") \
+            from None
+
+
+def checked(name: str, setup: ControlSetup, out) -> Command:
+    """A controller's output as a Command, or ControllerError naming the controller and what is wrong:
+    the shape (6, n_s + 1), finite values, |Delta| <= setup.delta_bound_rad, zero boundary knots."""
+    cmd = out if isinstance(out, Command) else Command(out)
+    try:
+        delta = np.asarray(cmd.delta, dtype=float)
+    except (TypeError, ValueError):
+        raise ControllerError(f"{name}: compute returned {type(cmd.delta).__name__}, not an array "
+                              f"of Delta knots") from None
+    want = (N_DELTA, setup.n_s + 1)
+    if delta.shape != want:
+        raise ControllerError(f"{name}: compute returned Delta of shape {delta.shape}, expected {want} "
+                              f"(6 controls x n_s + 1 knots)")
+    if not np.all(np.isfinite(delta)):
+        raise ControllerError(f"{name}: compute returned a non-finite Delta")
+    peak = float(np.abs(delta).max())
+    if peak > setup.delta_bound_rad:
+        raise ControllerError(f"{name}: |Delta| = {peak:.4g} rad exceeds the simulator's bound "
+                              f"{setup.delta_bound_rad:g} rad")
+    edge = float(np.abs(delta[:, [0, -1]]).max())
+    if edge > BOUNDARY_TOL_RAD:
+        raise ControllerError(f"{name}: Delta must be 0 at both boundary knots, got {edge:.3g} rad")
+    return cmd._replace(delta=delta)
+
+
+def compute_checked(controller, boundary: Boundary, name: str | None = None) -> Command:
+    """``controller.compute(boundary)``, checked (``checked``). An exception raised by a controller
+    propagates: the harness decides whether a run fails or falls back to Delta = 0."""
+    return checked(name or type(controller).__name__, controller.setup, controller.compute(boundary))
+
+
+def dry_run(spec: str, setup: ControlSetup, **options) -> None:
+    """Build ``spec`` and compute one period from the reference's own initial state, so that a
+    controller that does not import, does not build, raises or returns a wrong schedule is refused
+    (ControllerError) before a flight starts. Built-in controllers are only built."""
+    controller = make_controller(spec, setup, **options)
+    if spec in BUILT_IN:
+        return
+    try:
+        compute_checked(controller, setup.boundary(0, 0.0, setup.orbit.state0), spec)
+    except ControllerError:
+        raise
+    except Exception as exc:
+        raise ControllerError(f"{spec}: compute raised {_one_line(exc)}") from None

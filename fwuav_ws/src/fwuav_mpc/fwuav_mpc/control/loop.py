@@ -1,0 +1,60 @@
+"""The closed loop in-process, for any controller: the simulator's Session as the plant, one period
+at a time (docs/controllers.md). No ROS. The offline API, the campaign and the bench fly through it;
+the demo and the controller node fly the same controller over DDS.
+"""
+from __future__ import annotations
+
+import math
+import time
+from typing import NamedTuple
+
+from fwuav_sim.scenario import Scenario, load_scenario
+from fwuav_sim.session import Session, SimSettings
+
+from fwuav_mpc.control.controller import Command, ControlSetup, compute_checked
+
+
+class Flight(NamedTuple):
+    """One closed-loop flight: the weighted error at every boundary reached (periods_flown + 1
+    values), each period's command and compute wall time [s], and why it stopped early (None:
+    it flew every period)."""
+
+    errors: list[float]
+    commands: list[Command]
+    compute_s: list[float]
+    status: str | None
+
+    @property
+    def periods_flown(self) -> int:
+        return len(self.errors) - 1
+
+    def padded_errors(self, periods: int) -> list[float]:
+        """errors followed by NaN up to periods + 1 values (a flight that left the envelope)."""
+        return self.errors + [math.nan] * (periods + 1 - len(self.errors))
+
+
+def sim_settings(setup: ControlSetup) -> SimSettings:
+    """The simulator's settings that a ControlSetup describes."""
+    return SimSettings(substeps_per_period=setup.substeps_per_period, n_s=setup.n_s,
+                       sixth_control=setup.sixth_control, delta_bound_rad=setup.delta_bound_rad)
+
+
+def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> Flight:
+    """Fly ``periods`` periods from ``initial`` (a scenario or its name; its kinematics are the
+    hover kinematics Delta acts on) under ``controller``, whose setup says how the plant runs."""
+    setup: ControlSetup = controller.setup
+    scenario = load_scenario(initial) if isinstance(initial, str) else initial
+    session = Session(scenario, sim_settings(setup))
+    errors, commands, compute_s, status = [setup.weighted_error(session.state)], [], [], None
+    for _ in range(periods):
+        boundary = setup.boundary(session.period_index, session.period_start_s, session.state)
+        t0 = time.perf_counter()
+        command = compute_checked(controller, boundary)
+        compute_s.append(time.perf_counter() - t0)
+        commands.append(command)
+        out = session.fly_period(command.delta)
+        if out.status is not None:
+            status = f"period {out.period_index}: {out.status}"
+            break
+        errors.append(setup.weighted_error(session.state))
+    return Flight(errors, commands, compute_s, status)

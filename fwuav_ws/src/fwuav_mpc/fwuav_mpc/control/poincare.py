@@ -1,0 +1,104 @@
+"""The one-period (Poincaré) map of the hover orbit, linearized: the boundary-to-boundary map
+delta_x1 = A delta_x0 + B u in tangent coordinates, from central differences flown as one batch of
+the compiled model. No ROS. What a linear feedback on the orbit (examples/poincare_feedback.py,
+docs/controllers.md) is built from.
+
+Tangent coordinates of a boundary state against the reference X_d(0) (12,): x - x_d [m],
+log(R_d^T R) [rad], x_dot - x_dot_d [m/s], Omega - Omega_d [rad/s]. The input u is the 6 (n_s - 1)
+interior knot values of one period's Delta [rad], in the order of ControlSetup.knots_from_interior.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+from pathlib import Path
+
+import numpy as np
+
+from fwuav_sim.model.kinematics import N_DELTA, DeltaSchedule, FlappingKinematics
+from fwuav_sim.model.lie import expm_so3
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.state import BodyState
+
+from fwuav_mpc.control.controller import ControlSetup
+from fwuav_mpc.control.tracking import rotation_vector
+
+#: The weights of the tangent coordinates that match the weighted error ||W_x o (X - X_d)|| to first
+#: order: 15 on x, 1.5 sqrt(2) on log R (||R - R_d||_F = sqrt(2) |log(R_d^T R)| for small errors),
+#: 5 on x_dot, 1 on Omega (docs/model.md §8).
+TANGENT_WEIGHTS = np.r_[np.full(3, 15.0), np.full(3, 1.5 * np.sqrt(2.0)), np.full(3, 5.0), np.ones(3)]
+#: Central-difference steps of the Jacobians: state coordinates, inputs [rad].
+STATE_STEP, INPUT_STEP = 1e-6, 1e-4
+
+
+def tangent_error(setup: ControlSetup, state: BodyState) -> np.ndarray:
+    """(B, 12) tangent coordinates of boundary states (batch B) against the reference X_d(0)."""
+    ref = setup.orbit.state0
+    R_d = np.broadcast_to(ref.R[0], state.R.shape)
+    return np.concatenate([state.x - ref.x, rotation_vector(state.R, R_d), state.x_dot - ref.x_dot,
+                           state.Omega - ref.Omega], axis=1)
+
+
+def perturbed(setup: ControlSetup, dx: np.ndarray) -> BodyState:
+    """Boundary states (B) at tangent coordinates dx (B, 12) from the reference X_d(0)."""
+    ref = setup.orbit.state0
+    return BodyState(ref.x + dx[:, 0:3], ref.R @ expm_so3(dx[:, 3:6]), ref.x_dot + dx[:, 6:9], ref.Omega + dx[:, 9:12])
+
+
+def one_period(setup: ControlSetup, dx: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The map itself for a batch: dx (B, 12), u (B, 6 (n_s - 1)) -> tangent coordinates (B, 12) of
+    the next boundary (NaN where a flight left the envelope)."""
+    B = dx.shape[0]
+    orbit = setup.orbit
+    knots = np.stack([setup.knots_from_interior(ui) for ui in u])
+    delta = DeltaSchedule(knots, 0.0, setup.T_s / setup.n_s, setup.sixth_control)
+    kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
+    traj = simulate(orbit.model, kin, perturbed(setup, dx), 1, setup.substeps_per_period, delta=delta,
+                    envelope=orbit.envelope)
+    return tangent_error(setup, traj.state_at(setup.substeps_per_period))
+
+
+def jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:
+    """(A (12, 12), B (12, 6 (n_s - 1))): central differences of ``one_period`` at the orbit, all
+    2 (12 + 6 (n_s - 1)) flights in one batch."""
+    n_u = N_DELTA * (setup.n_s - 1)
+    steps = np.r_[np.full(12, STATE_STEP), np.full(n_u, INPUT_STEP)]
+    E = np.diag(steps)
+    P = np.concatenate([E, -E])  # (2 n, 12 + n_u)
+    Y = one_period(setup, P[:, :12], P[:, 12:])
+    n = 12 + n_u
+    J = (Y[:n] - Y[n:]).T / (2.0 * steps)  # (12, 12 + n_u)
+    return J[:, :12], J[:, 12:]
+
+
+def _cache_path(setup: ControlSetup) -> Path:
+    key = repr((setup.reference, setup.variant, setup.substeps_per_period, setup.n_s, setup.sixth_control,
+                STATE_STEP, INPUT_STEP, setup.orbit.text))
+    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fwuav"
+    return root / f"poincare-{hashlib.sha256(key.encode()).hexdigest()[:16]}.npz"
+
+
+def cached_jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:
+    """``jacobians(setup)``, computed once per setup and kept in $XDG_CACHE_HOME/fwuav (~/.cache)."""
+    path = _cache_path(setup)
+    try:
+        with np.load(path) as f:
+            return f["A"], f["B"]
+    except (OSError, KeyError, ValueError):
+        A, B = jacobians(setup)
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
+            np.savez(tmp, A=A, B=B)
+            tmp.replace(path)
+        except OSError:
+            pass  # a read-only home: compute again next time
+        return A, B
+
+
+def least_squares_gain(A: np.ndarray, B: np.ndarray, lam: float = 1.0,
+                       W: np.ndarray = TANGENT_WEIGHTS) -> np.ndarray:
+    """K = (B^T W^2 B + lam I)^-1 B^T W^2 A: u = -K dx minimizes ||W (A dx + B u)||^2 + lam ||u||^2,
+    the weighted error at the next boundary (one period of least squares)."""
+    W2 = W**2
+    return np.linalg.solve(B.T @ (W2[:, None] * B) + lam * np.eye(B.shape[1]), B.T @ (W2[:, None] * A))

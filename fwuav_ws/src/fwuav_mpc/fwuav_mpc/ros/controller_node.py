@@ -1,0 +1,223 @@
+"""``ros2 run fwuav_mpc controller_node --ros-args -p controller:=SPEC`` (``mpc_node``: the same node
+with the MPC): any controller of the interface (control/controller.py) as a node.
+
+Wiring only: at each period boundary of the body state (substep 0) it asks the controller for that
+period's Delta (``compute``), publishes it as a WingKinematicsCommand and a ControllerStatus, and for
+every body state it receives a TrackingError against the reference orbit, so that the recorder,
+the Foxglove layout and the demo's analysis work for every controller. A controller that raises or
+returns an invalid schedule is answered with Delta = 0 and says so in the status (success false).
+The status message ends with the compute time as a multiple of the flapping period ("compute 0.9 s
+= 10.6 T"). Prints one line per period: ``period P: ...``.
+
+With ``ahead`` it answers period 0 from its boundary state (the simulator waits for that one,
+sim_node ``wait_first_command``) and every later period one period early, from the next boundary
+predicted with the command sent (schedule.AnswerSchedule), so a free-running simulator gets each
+command before its period starts as long as a computation takes less than T / real_time_factor.
+Every measured boundary after the first, in lock-step as ahead, is compared with its prediction from
+the boundary before and the command sent (``controller: boundary P is ... from its prediction``, also
+at the end of the status message): beyond PREDICTION_TOL the period before was not flown with its
+command (late, refused) or the simulator's model differs from the controller's setup. The simulator's contract on /fwuav/simulator_info is checked against
+this node's setup; a difference is reported in one line.
+"""
+from __future__ import annotations
+
+import sys
+import time
+from dataclasses import replace
+
+import numpy as np
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+from fwuav_sim.ros import messages as ros_io
+from fwuav_sim.ros import runtime as node_runtime
+from fwuav_sim.model.params import ParameterError
+from fwuav_sim.model.state import BodyState
+from fwuav_sim.ros.runtime import Param
+from fwuav_sim.scenario import ScenarioError
+
+from fwuav_mpc.control.controller import (BUILT_IN, Command, ControllerError, ControlSetup, compute_checked,
+                                          make_controller)
+from fwuav_mpc.control.problem import FORMULATIONS
+from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
+from fwuav_mpc.control.solver import SolverOptions
+from fwuav_mpc.control.tracking import tracking_error
+
+#: The controller's setup (ControlSetup) and the node's own behaviour: every controller.
+COMMON = [
+    Param("controller", "mpc", "the controller: mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
+          "(docs/controllers.md)"),
+    Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
+    Param("variant", "", "aerodynamic variant of the plant (paper | consistent); empty: the reference's"),
+    Param("substeps_per_period", 100, "the simulator's integrator steps per period (the prediction model's)",
+          (10, 10_000)),
+    Param("n_s", 10, "knot intervals per period", (2, 100)),
+    Param("sixth_control", "", "what the sixth Delta acts on: psi_0 | psi_m, as the simulator's sixth_control; "
+          "empty: the MPC formulation's (psi_0 for paper, psi_m for authors)"),
+    Param("periods", 0, "answer periods 0 .. periods-1 only; 0 = every period", (0, 10_000_000)),
+    Param("ahead", False, "answer one period ahead, from the next boundary state predicted with the command "
+          "sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each "
+          "command before its period starts; docs/model.md §8.3"),
+]
+#: The MPC's own settings (controller mpc only; the other controllers ignore them).
+MPC = [
+    Param("horizon_periods", 2, "prediction horizon [periods]", (1, 10)),
+    Param("formulation", "paper", "MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: "
+          "sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node "
+          "sixth_control:=psi_m); docs/model.md §8"),
+    Param("weighting", "boundaries", "knot weights W_i of the cost: boundaries (1 at the period boundaries, 3e-4 "
+          "inside; meets the issue-#11 errors) | paper (10^linspace(-0.5, 1, N_p)); docs/model.md §8.2"),
+    Param("delta_bound_rad", 0.0, "box bound on every Delta value [rad]; 0: the formulation's (0.2 paper, 0.25 authors)",
+          (0.0, 1.5)),
+    Param("time_budget_s", 600.0, "wall-clock safety cap of one solve [s]; flagged in the status when it binds",
+          (0.01, 3600.0)),
+    Param("max_iterations", 40, "work budget: Gauss-Newton iterations per descent (a solve is 1 + extra_starts descents)", (0, 10_000)),
+    Param("max_jacobians", 2, "work budget: difference Jacobians per descent", (1, 1000)),
+    Param("fd_step_rad", 1e-4, "forward-difference step of the Jacobian [rad]", (1e-9, 1e-2)),
+    Param("extra_starts", 2, "work budget: descents besides the warm start (perturbed starts; the lowest J wins)",
+          (0, 100)),
+    Param("seed", 0, "seed of the perturbed starts (with the period index)", (0, 2**31 - 1)),
+]
+PARAMS = COMMON + MPC
+#: The simulator contract's fields (SimulatorInfo) that must equal this node's setup.
+CONTRACT = ("reference", "variant", "substeps_per_period", "n_s", "sixth_control")
+
+
+def setup_of(v: dict) -> ControlSetup:
+    """The ControlSetup the node's parameters describe."""
+    sixth = v["sixth_control"] or FORMULATIONS[v["formulation"]][0]
+    return ControlSetup(reference=v["reference"], variant=v["variant"], substeps_per_period=v["substeps_per_period"],
+                        n_s=v["n_s"], sixth_control=sixth)
+
+
+def options_of(v: dict) -> dict:
+    """The constructor options of the controller named by the parameters (the MPC's settings)."""
+    if v["controller"] != "mpc":
+        return {}
+    return {"formulation": v["formulation"], "weighting": v["weighting"], "horizon_periods": v["horizon_periods"],
+            "delta_bound_rad": v["delta_bound_rad"] or None,
+            "options": SolverOptions(max_iterations=v["max_iterations"], max_jacobians=v["max_jacobians"],
+                                     time_budget_s=v["time_budget_s"], fd_step_rad=v["fd_step_rad"],
+                                     extra_starts=v["extra_starts"], seed=v["seed"])}
+
+
+class ControllerNode(Node):
+    def __init__(self, name: str = "fwuav_controller", default_controller: str = "mpc") -> None:
+        super().__init__(name)
+        table = [replace(p, default=default_controller) if p.name == "controller" else p for p in PARAMS]
+        v = node_runtime.declare(self, table)
+        self.spec = v["controller"]
+        self.setup = setup_of(v)
+        try:
+            self.controller = make_controller(self.spec, self.setup, **options_of(v))
+            if self.spec not in BUILT_IN:  # a user's class: refused at start if its first answer is not valid
+                compute_checked(self.controller, self.setup.boundary(0, 0.0, self.setup.orbit.state0), self.spec)
+                self.controller.reset()
+        except ControllerError as exc:
+            raise ParameterError(f"controller: {exc}") from None
+        except Exception as exc:
+            raise ParameterError(f"controller: {self.spec}: compute raised {type(exc).__name__}: {exc}") from None
+        self.label = "mpc" if self.spec == "mpc" else "controller"
+        self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead"])
+        topic, msg_type = ros_io.TOPICS["body_state"]
+        self.create_subscription(msg_type, topic, self._on_state, ros_io.QOS["body_state"])
+        topic, msg_type = ros_io.TOPICS["simulator_info"]
+        self.create_subscription(msg_type, topic, self._on_info, ros_io.QOS["simulator_info"])
+        self.pub = {key: self.create_publisher(ros_io.TOPICS[key][1], ros_io.TOPICS[key][0], ros_io.QOS[key])
+                    for key in ("command", "controller_status", "tracking_error")}
+        self.X_ref: dict[int, np.ndarray] = {self.setup.substeps_per_period: self.setup.X_ref}
+        self.gaps: dict[int, float] = {}  #: period -> weighted distance of its boundary to its prediction
+        self.executor_ = SingleThreadedExecutor()
+        self.executor_.add_node(self)
+
+    def _on_info(self, msg) -> None:
+        """Compare the simulator's contract with this node's setup; one line per difference."""
+        mine = {"reference": self.setup.reference, "variant": self.setup.variant or self.setup.orbit.model.aero.variant,
+                "substeps_per_period": self.setup.substeps_per_period, "n_s": self.setup.n_s,
+                "sixth_control": self.setup.sixth_control}
+        for key in CONTRACT:
+            theirs = getattr(msg, key)
+            if theirs != mine[key] and not (key == "reference" and theirs == ""):
+                print(f"{self.label}: the simulator's {key} is {theirs!r}, this controller's {mine[key]!r} "
+                      f"(set the parameter {key} to match)", flush=True)
+        if abs(msg.period_s - self.setup.T_s) > 1e-12 * self.setup.T_s:
+            print(f"{self.label}: the simulator's period is {msg.period_s!r} s, the reference's {self.setup.T_s!r} s: "
+                  f"its knot times will be refused", flush=True)
+
+    def _on_state(self, msg) -> None:
+        state = ros_io.body_state_from_message(msg)
+        self.publish_tracking_error(msg, state)
+        if msg.substep_index == 0:
+            gap = self.schedule.on_boundary(msg.period_index, msg.time_s, state)
+            if gap is not None:
+                self.gaps[msg.period_index] = gap
+                print(f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
+                      + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
+
+    def _why_off(self, period: int) -> str:
+        if period not in self.schedule.commands:
+            return (f": period {period} (no command sent: predicted with Delta = 0) did not fly as predicted: the "
+                    f"simulator's model differs from the controller's setup")
+        return (f": period {period} was not flown with the command sent for it (it came late: a computation took "
+                f"longer than T / real-time factor; or the simulator refused it, see its log) or the simulator's "
+                f"model differs from the controller's setup")
+
+    def publish_tracking_error(self, msg, s: BodyState) -> None:
+        """The error of this body state (msg, as ``s``) against the reference orbit (tracking.tracking_error)."""
+        S = int(msg.substeps_per_period) or self.setup.substeps_per_period
+        if S not in self.X_ref:
+            self.X_ref[S] = ControlSetup(self.setup.reference, self.setup.variant, S, 1,
+                                         self.setup.sixth_control).X_ref
+        e = tracking_error(s.to_vector(), np.array([msg.substep_index]), self.X_ref[S])
+        self.pub["tracking_error"].publish(ros_io.tracking_error_message(
+            msg, e.position_m[0], e.attitude_rad[0], e.velocity_mps[0], e.angular_velocity_radps[0], e.weighted[0]))
+
+    def compute(self, period: int, t0_s: float, state: BodyState) -> tuple[Command, float]:
+        """The controller's checked answer, or Delta = 0 with the reason; and the wall time [s]."""
+        t_start = time.perf_counter()
+        try:
+            cmd = compute_checked(self.controller, self.setup.boundary(period, t0_s, state), self.spec)
+        except Exception as exc:  # never leave the simulator without an answer
+            cmd = Command(self.setup.zero_knots(), success=False,
+                          message=f"controller error ({type(exc).__name__}: {exc}): sending Delta = 0")
+        return cmd, time.perf_counter() - t_start
+
+    def answer(self, period: int, t0_s: float, state: BodyState) -> None:
+        """Compute from the boundary state and publish the command and the status."""
+        cmd, wall = self.compute(period, t0_s, state)
+        T = self.setup.T_s
+        why = f"{cmd.message}; compute {wall:.3g} s = {wall / T:.3g} T"  # compute time / flapping period
+        if period in self.gaps:  # was the previous command flown? (schedule.AnswerSchedule.on_boundary)
+            why += f"; boundary {period} {self.gaps[period]:.3g} from its prediction"
+        self.pub["command"].publish(ros_io.command_message(period, t0_s, T, cmd.delta, cmd.cost, t0_s))
+        self.pub["controller_status"].publish(ros_io.status_message(period, t0_s, wall, cmd.iterations, cmd.cost,
+                                                                    cmd.cost_at_zero, cmd.success, why))
+        self.schedule.sent(period, cmd.delta)
+        cost = f"J {cmd.cost_at_zero:.4g} -> {cmd.cost:.4g} " if np.isfinite(cmd.cost) else ""
+        print(f"period {period}: {cost}in {wall:.2f} s, {cmd.iterations} iterations, max|Delta| "
+              f"{np.abs(cmd.delta).max():.3f} rad (applied period), {'ok' if cmd.success else 'FALLBACK'}: {why}",
+              flush=True)
+
+    def run(self, stop) -> int:
+        print(f"{self.label} ready ({self.spec}{'' if self.spec in BUILT_IN else ', ' + type(self.controller).__name__})",
+              flush=True)
+        while not stop.requested:
+            self.executor_.spin_once(timeout_sec=0.05)
+            for job in self.schedule.jobs():
+                if stop.requested:
+                    break
+                if job.state is None:
+                    print(f"{self.label}: period {job.period} not answered ahead: {job.why}", flush=True)
+                else:
+                    self.answer(job.period, job.t0_s, job.state)
+        return 0
+
+
+def main(argv: list[str] | None = None, name: str = "controller_node", node_name: str = "fwuav_controller",
+         default_controller: str = "mpc") -> int:
+    return node_runtime.run_node(argv, name, lambda: ControllerNode(node_name, default_controller),
+                                 (ScenarioError, ControllerError))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
