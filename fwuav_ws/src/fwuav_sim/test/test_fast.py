@@ -30,11 +30,11 @@ def _asymmetric(kin: FlappingKinematics) -> FlappingKinematics:
     return replace(kin, right=right, left=left)
 
 
-def _delta(kin: FlappingKinematics, rng, B: int = 1, sixth: str = "psi_0") -> DeltaSchedule:
+def _delta(kin: FlappingKinematics, rng, B: int = 1, sixth: str = "psi_0", rates: str = "with") -> DeltaSchedule:
     """A random Delta schedule over one period (N_s = 10, zero at the period boundaries)."""
     knots = np.zeros((B, 6, 11))
     knots[:, :, 1:-1] = 0.05 * rng.standard_normal((B, 6, 9))
-    return DeltaSchedule(knots, 0.0, np.asarray(kin.T) / 10, sixth)
+    return DeltaSchedule(knots, 0.0, np.asarray(kin.T) / 10, sixth, rates)
 
 
 def _scaled_error(a, b) -> dict[str, float]:
@@ -82,19 +82,23 @@ def test_exp_so3_compiled_as_numpy(a2, rng):
                                rtol=0, atol=2e-16 * 3)
 
 
-@pytest.mark.parametrize("with_delta, sixth", [(False, "psi_0"), (True, "psi_0"), (True, "psi_m")])
-def test_joint_motion_compiled_as_numpy(with_delta, sixth, hover_abdomen, rng):
-    """Both targets of the sixth control (psi_0: the paper, psi_m: the authors' code, §8)."""
+@pytest.mark.parametrize("with_delta, sixth, rates", [(False, "psi_0", "with"), (True, "psi_0", "with"),
+                                                     (True, "psi_m", "with"), (True, "psi_0", "without"),
+                                                     (True, "psi_m", "without")])
+def test_joint_motion_compiled_as_numpy(with_delta, sixth, rates, hover_abdomen, rng):
+    """Both targets of the sixth control (psi_0: the paper, psi_m: the authors' code, §8), with
+    and without the rates of Delta (§3.3)."""
     kin = _asymmetric(hover_abdomen.kinematics)
     t = rng.uniform(0.0, float(kin.T), 64)
     t[:2] = [0.0, float(kin.T) / 10]  # a knot
-    delta = _delta(kin, rng, sixth=sixth) if with_delta else None
+    delta = _delta(kin, rng, sixth=sixth, rates=rates) if with_delta else None
     jm = joint_motion(kin.repeat(1, t.size), t, delta.repeat(t.size) if delta else None)
     kp = fast.kinematics_rows(kin, 1)[0]
     knots = delta.knots[0] if delta else np.zeros((6, 2))
     tab = np.empty((t.size, fast.N_JOINT))
     for k, tk in enumerate(t):
-        fast.joint_row(kp, knots, 0.0, float(kin.T) / 10 if delta else 1.0, tk, tab, k, sixth == "psi_m")
+        fast.joint_row(kp, knots, 0.0, float(kin.T) / 10 if delta else 1.0, tk, tab, k, sixth == "psi_m",
+                       rates == "with")
     for a in range(3):
         got = tab[:, 15 * a:15 * a + 15]
         for name, ref, cols in (("Q", jm.Q[:, a].reshape(-1, 9), slice(0, 9)),
@@ -130,16 +134,19 @@ def test_right_hand_side_compiled_as_numpy(variant, aero, hover_abdomen, rng):
 
 @pytest.mark.parametrize("variant", ["paper", "consistent"])
 @pytest.mark.parametrize("orbit", ["hover_abdomen", "hover_no_abdomen"])
-@pytest.mark.parametrize("case", ["published", "asymmetric_delta", "asymmetric_delta_psi_m"])
+@pytest.mark.parametrize("case", ["published", "asymmetric_delta", "asymmetric_delta_psi_m",
+                                  "asymmetric_delta_psi_m_without_rates"])
 def test_one_period_fast_equals_numpy(case, orbit, variant, request, rng):
     """Final state of one period (100 substeps) within 1e-13 of the trajectory's scale, on the
     published orbits (with and without abdomen undulation) and on asymmetric wings with a Delta
-    schedule (the sixth control on psi_0, and on psi_m as in the authors' code), both variants."""
+    schedule (the sixth control on psi_0, and on psi_m as in the authors' code; with and without
+    the rates of Delta, §3.3), both variants."""
     sc = request.getfixturevalue(orbit)
     kin, delta = sc.kinematics, None
     if case.startswith("asymmetric_delta"):
         kin = _asymmetric(kin)
-        delta = _delta(kin, rng, sixth="psi_m" if case.endswith("psi_m") else "psi_0")
+        delta = _delta(kin, rng, sixth="psi_m" if "psi_m" in case else "psi_0",
+                       rates="without" if case.endswith("without_rates") else "with")
     model = make_model(variant)
     a = simulate(model, kin, sc.state0, 1, 100, delta=delta, backend="numba")
     b = simulate(model, kin, sc.state0, 1, 100, delta=delta, backend="numpy")
@@ -187,3 +194,16 @@ def test_sixth_control_target_changes_the_flight(hover_abdomen, paper_model, rng
     b = simulate(paper_model, kin, hover_abdomen.state0, 1, 100, delta=DeltaSchedule(knots, 0.0, d0.dt_s, "psi_m"))
     for name in BodyState._fields:
         np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+
+
+def test_delta_rates_choice_reaches_the_kernel(hover_abdomen, paper_model, rng):
+    """The same knots flown with and without the rates of Delta give different flights through the
+    compiled kernel, each equal to the numpy reference of its own choice (docs/model.md §3.3)."""
+    kin = hover_abdomen.kinematics
+    d_with = _delta(kin, rng)
+    d_without = DeltaSchedule(d_with.knots, d_with.t0_s, d_with.dt_s, rates="without")
+    a = simulate(paper_model, kin, hover_abdomen.state0, 1, 100, delta=d_with)
+    b = simulate(paper_model, kin, hover_abdomen.state0, 1, 100, delta=d_without)
+    assert np.abs(a.Omega[0, -1] - b.Omega[0, -1]).max() > 1e-3 * np.abs(a.Omega[0]).max()
+    ref = simulate(paper_model, kin, hover_abdomen.state0, 1, 100, delta=d_without, backend="numpy")
+    assert max(_scaled_error(b, ref).values()) <= REL

@@ -92,3 +92,53 @@ def test_sixth_control_on_psi_m_is_antisymmetric(hover_abdomen):
                                    rtol=0, atol=1e-15)
     with pytest.raises(ParameterError, match="sixth"):
         DeltaSchedule(knots=knots, t0_s=0.0, dt_s=1.0, sixth="psi_a")
+
+
+def _frozen_strokes(kin, D: np.ndarray, sixth: str):
+    """The authors' kinematics at one instant: the stroke parameters changed by Delta = D (6,) and
+    then held constant (docs/model.md §3.3, §8; upper sign right wing)."""
+    from dataclasses import replace
+
+    six = "psi_m" if sixth == "psi_m" else "psi_0"
+    strokes = []
+    for stroke, sg in ((kin.right, 1.0), (kin.left, -1.0)):
+        strokes.append(replace(stroke, phi_m=stroke.phi_m + D[0] + sg * D[2], theta_0=stroke.theta_0 + D[1] + sg * D[4],
+                               phi_0=stroke.phi_0 + D[3], **{six: getattr(stroke, six) + sg * D[5]}))
+    return replace(kin, right=strokes[0], left=strokes[1])
+
+
+@pytest.mark.parametrize("sixth", ["psi_0", "psi_m"])
+def test_delta_rates_without_is_the_stroke_with_changed_parameters(hover_abdomen, sixth, rng):
+    """delta_rates "without": at each instant the joint motion (Q, Omega, dOmega) of the stroke
+    whose parameters are moved by Delta(t) and held fixed, as the authors' code computes it;
+    "with" (the default) has the same attitudes Q but other rates: it differs only through dDelta/dt."""
+    kin = hover_abdomen.kinematics
+    with_rates = _delta(kin, rng, sixth)
+    without = DeltaSchedule(with_rates.knots, 0.0, with_rates.dt_s, sixth, "without")
+    t = np.array([0.0123, 0.0417, 0.0711])
+    D, dD = with_rates.repeat(t.size).at(t)
+    assert np.abs(dD).max() > 1.0  # rad/s: the rates left out are not small
+    a = joint_motion(kin.repeat(1, t.size), t, without.repeat(t.size))
+    b = joint_motion(kin.repeat(1, t.size), t, with_rates.repeat(t.size))
+    for k, tk in enumerate(t):
+        frozen = joint_motion(_frozen_strokes(kin, D[k], sixth), np.array([tk]))
+        for name in ("Q", "Omega", "dOmega"):
+            ref = getattr(frozen, name)[0]
+            np.testing.assert_allclose(getattr(a, name)[k], ref, rtol=0, atol=1e-12 * max(1.0, np.abs(ref).max()))
+    np.testing.assert_array_equal(a.Q, b.Q)
+    assert np.abs(a.Omega[:, :2] - b.Omega[:, :2]).max() > 1e-3 * np.abs(b.Omega[:, :2]).max()
+
+
+def test_delta_rates_agree_where_delta_is_constant(hover_abdomen):
+    """Where Delta does not change (equal knots) its rate is zero and both choices fly the same
+    joint motion bit for bit; an unknown choice is refused by name."""
+    kin = hover_abdomen.kinematics
+    knots = np.full((1, 6, 3), 0.03)
+    t = np.linspace(0.0, 2 * float(kin.T) / 10, 7)
+    a = joint_motion(kin.repeat(1, t.size), t, DeltaSchedule(knots, 0.0, float(kin.T) / 10).repeat(t.size))
+    b = joint_motion(kin.repeat(1, t.size), t,
+                     DeltaSchedule(knots, 0.0, float(kin.T) / 10, rates="without").repeat(t.size))
+    for name in ("Q", "Omega", "dOmega"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    with pytest.raises(ParameterError, match="delta_rates: must be one of with, without"):
+        DeltaSchedule(knots, 0.0, 1.0, rates="none")

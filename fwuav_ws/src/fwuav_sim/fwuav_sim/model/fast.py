@@ -543,9 +543,10 @@ def put_joint(out, row, a, Q, Om, dOm):
 
 
 @njit(**JIT)
-def joint_row(kp, knots, d_t0, d_dt, t, out, row, sixth_on_psi_m=False):
+def joint_row(kp, knots, d_t0, d_dt, t, out, row, sixth_on_psi_m=False, with_rates=True):
     """Q_R, Q_L, Q_A with Omega_i, dOmega_i at time t into out[row] (kinematics.joint_motion);
-    sixth_on_psi_m: the sixth control acts on psi_m (DeltaSchedule.sixth == "psi_m"), else psi_0."""
+    sixth_on_psi_m: the sixth control acts on psi_m (DeltaSchedule.sixth == "psi_m"), else psi_0;
+    with_rates: dDelta/dt enters the angles' rates (DeltaSchedule.rates == "with", docs/model.md §3.3)."""
     w = 2.0 * np.pi * kp[K_F]
     phi_ms, phi_ms_r = delta_at(knots, d_t0, d_dt, t, 0)
     theta_0s, theta_0s_r = delta_at(knots, d_t0, d_dt, t, 1)
@@ -554,6 +555,8 @@ def joint_row(kp, knots, d_t0, d_dt, t, out, row, sixth_on_psi_m=False):
     theta_0k, theta_0k_r = delta_at(knots, d_t0, d_dt, t, 4)
     psi_k, psi_k_r = delta_at(knots, d_t0, d_dt, t, 5)
     m6 = 1.0 if sixth_on_psi_m else 0.0  # exactly one of psi_0, psi_m gets the sixth (x * 0 = 0)
+    if not with_rates:  # the authors' kinematics: Delta without its rates (§3.3)
+        phi_ms_r = theta_0s_r = phi_mk_r = phi_0s_r = theta_0k_r = psi_k_r = 0.0
     beta = (kp[K_BETA], 0.0, 0.0)
     eye, z = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0)
     for side in range(2):
@@ -577,28 +580,28 @@ def joint_row(kp, knots, d_t0, d_dt, t, out, row, sixth_on_psi_m=False):
 
 
 @njit(**JIT)
-def _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m):
+def _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, rates):
     """Rows of kinematics group u: steps k0..k0+n-1, every stage c_i, at t0 + (k + c_i) h."""
     s = c.shape[0]
     for k in range(n):
         for i in range(s):
             joint_row(kp[u], knots[u], d_t0[u], d_dt[u], t0[u] + ((k0 + k) + c[i]) * h[u], out,
-                      (u * n + k) * s + i, sixth_m)
+                      (u * n + k) * s + i, sixth_m, rates)
 
 
 @njit(**JIT)
-def joint_table_serial(kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m):
+def joint_table_serial(kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, rates):
     """The joint table (U * n * s, N_JOINT) of U kinematics groups, one thread; sixth_m: the sixth
-    control acts on psi_m (the whole batch)."""
+    control acts on psi_m, rates: dDelta/dt enters the joint motion (each for the whole batch)."""
     for u in range(kp.shape[0]):
-        _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m)
+        _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, rates)
 
 
 @njit(parallel=True, **JIT)
-def joint_table_parallel(kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m):
+def joint_table_parallel(kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, rates):
     """As joint_table_serial, groups spread over the threads."""
     for u in prange(kp.shape[0]):
-        _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m)
+        _joint_rows_of(u, kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, rates)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -718,6 +721,7 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
     s = tab_.c.size
     kp, knots, d_t0, d_dt, t0_g, h_g, group = _groups(kin, delta, t0, h, B)
     sixth_m = delta is not None and delta.sixth == "psi_m"  # one choice per DeltaSchedule (batch)
+    rates = delta is None or delta.rates == "with"
     U = kp.shape[0]
     threads = numba.get_num_threads()
     joint_table = joint_table_parallel if U >= threads > 1 else joint_table_serial
@@ -733,7 +737,7 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
         alive = int(np.count_nonzero(n_valid == done + 1))
         if alive == 0:
             break
-        joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, done, n, c, table, sixth_m)
+        joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, done, n, c, table, sixth_m, rates)
         step = rollout_parallel if alive >= threads > 1 else rollout_serial
         step(group, table, done, n, h, body, r, cw, paper, aero, A, bw, envelope.max_speed,
              envelope.max_rate, out["x"], out["R"], out["x_dot"], out["Omega"], n_valid)

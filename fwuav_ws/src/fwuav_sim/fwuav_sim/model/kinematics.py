@@ -19,6 +19,10 @@ DELTA_NAMES = ("d_phi_ms", "d_theta_0s", "d_phi_mk", "d_phi_0s", "d_theta_0k", "
 #: What the sixth control acts on (docs/model.md §3.3, §8): "psi_0" the paper's psi_0,R/L += +-Delta
 #: (default); "psi_m" the authors' MPC code, psi_m,R/L += +-Delta (the amplitude of the deviation).
 SIXTH_CONTROL_TARGETS = ("psi_0", "psi_m")
+#: Whether the rates of Delta enter the joint motion (docs/model.md §3.3): "with" (default) the
+#: angles' derivatives carry dDelta/dt as the product rule gives; "without" as the authors' code,
+#: which changes the stroke parameters and differentiates with them held constant.
+DELTA_RATES = ("with", "without")
 
 
 def _check(name: str, value: object, ok=None, allowed: str = "") -> None:
@@ -142,17 +146,22 @@ class DeltaSchedule:
     t0_s : (B,) or float, time of knot 0 [s]; dt_s : (B,) or float, knot spacing T / N_s [s].
     sixth : what the sixth control acts on, for the whole batch (SIXTH_CONTROL_TARGETS): "psi_0"
         (the paper, default) or "psi_m" (the authors' MPC code).
+    rates : whether dDelta/dt enters the angles' derivatives, for the whole batch (DELTA_RATES):
+        "with" (default) or "without" (the authors' kinematics, docs/model.md §3.3).
     """
 
     knots: np.ndarray
     t0_s: float | np.ndarray
     dt_s: float | np.ndarray
     sixth: str = "psi_0"
+    rates: str = "with"
 
     def __post_init__(self) -> None:
         if self.sixth not in SIXTH_CONTROL_TARGETS:
             raise ParameterError(f"Delta sixth: must be one of {', '.join(SIXTH_CONTROL_TARGETS)}, "
                                  f"got {self.sixth!r}")
+        if self.rates not in DELTA_RATES:
+            raise ParameterError(f"delta_rates: must be one of {', '.join(DELTA_RATES)}, got {self.rates!r}")
         k = np.asarray(self.knots, dtype=float)
         if k.ndim != 3 or k.shape[1] != N_DELTA or k.shape[2] < 2:
             raise ParameterError(f"Delta knots: expected shape (B, 6, M+1) with M >= 1, got {k.shape}")
@@ -165,13 +174,14 @@ class DeltaSchedule:
         """Each trajectory's schedule repeated ``times`` times (see FlappingKinematics.repeat)."""
         B = self.knots.shape[0]
         rep = lambda v: np.repeat(np.broadcast_to(np.asarray(v, dtype=float), (B,)), times)  # noqa: E731
-        return DeltaSchedule(np.repeat(self.knots, times, axis=0), rep(self.t0_s), rep(self.dt_s), self.sixth)
+        return DeltaSchedule(np.repeat(self.knots, times, axis=0), rep(self.t0_s), rep(self.dt_s), self.sixth,
+                             self.rates)
 
     def take(self, index: np.ndarray) -> "DeltaSchedule":
         """The schedules of trajectories ``index``."""
         B = self.knots.shape[0]
         sel = lambda v: np.broadcast_to(np.asarray(v, dtype=float), (B,))[index]  # noqa: E731
-        return DeltaSchedule(self.knots[index], sel(self.t0_s), sel(self.dt_s), self.sixth)
+        return DeltaSchedule(self.knots[index], sel(self.t0_s), sel(self.dt_s), self.sixth, self.rates)
 
     def at(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Delta(t) and dDelta/dt, each (B, 6). Within an interval the rate is its slope; at a knot
@@ -340,6 +350,8 @@ def joint_motion(kin: FlappingKinematics, t: np.ndarray, delta: DeltaSchedule | 
         offsets_R = offsets_L = {}
     else:
         D, dD = delta.at(t)
+        if delta.rates == "without":  # the authors' kinematics: no dDelta/dt term (docs/model.md §3.3)
+            dD = np.zeros_like(dD)
         d = [Angle(D[:, p], dD[:, p], 0.0) for p in range(N_DELTA)]
         phi_ms, theta_0s, phi_mk, phi_0s, theta_0k, psi_k = d
         plus = lambda a, b: Angle(a.value + b.value, a.rate + b.rate, 0.0)  # noqa: E731
