@@ -83,6 +83,7 @@ def test_demo_without_optimization_says_not_stabilised_and_fails(tmp_path, ros_e
                                         (["--max-iterations", "-1"], "--max-iterations"),
                                         (["--formulation", "fmincon"], "--formulation"),
                                         (["--weighting", "uniform"], "--weighting"),
+                                        (["--delta-rates", "none"], "--delta-rates"),
                                         (["--real-time-factor", "-1"], "--real-time-factor"),
                                         (["--extra-starts", "-1"], "--extra-starts"),
                                         (["--seed", "-1"], "--seed")])
@@ -124,6 +125,36 @@ def test_the_authors_formulation_flies_the_plant_it_predicts(tmp_path, ros_env):
     recorded = np.array([end.position.x, end.position.y, end.position.z])
     assert np.abs(recorded - flights["psi_m"]).max() < 1e-9
     assert np.abs(recorded - flights["psi_0"]).max() > 1e-7  # and the choice matters
+
+
+def test_without_delta_rates_both_nodes_fly_the_authors_kinematics(tmp_path, ros_env):
+    """--delta-rates without (with --formulation authors: the published run's model): the MPC
+    predicts and the simulator flies Delta without its rates (docs/model.md §3.3), so the recorded
+    flight equals the offline flight of the recorded command with rates 'without', not 'with'."""
+    from fwuav_sim.bag import decoded
+    from fwuav_sim.model.kinematics import DeltaSchedule
+    from fwuav_sim.model.simulate import simulate
+    from fwuav_sim.scenario import load_scenario
+    from fwuav_sim.topics import topic
+
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--periods", "1", "--max-jacobians", "1", "--formulation", "authors",
+               "--delta-rates", "without")
+    assert run.returncode == 0, run.stdout + run.stderr
+    (cmd,) = [m for _, m in decoded(out / "bag", {topic("command")})]
+    knots = np.asarray(cmd.delta).reshape(6, -1)
+    end = [m for _, m in decoded(out / "bag", {topic("body_state")})][-1]
+    sc = load_scenario(str(out / "scenario.yaml"))
+    assert sc.delta_rates == "without"
+    flights = {}
+    for rates in ("without", "with"):
+        d = DeltaSchedule(knots[None], t0_s=0.0, dt_s=float(sc.kinematics.T) / (knots.shape[1] - 1), sixth="psi_m",
+                          rates=rates)
+        flights[rates] = simulate(sc.model, sc.kinematics, sc.state0, 1, sc.substeps_per_period, delta=d).x[0, -1]
+    recorded = np.array([end.position.x, end.position.y, end.position.z])
+    assert np.abs(recorded - flights["without"]).max() < 1e-9
+    assert np.abs(recorded - flights["with"]).max() > 1e-7
+    assert _strict((out / "summary.json").read_text())["periods_flown_without_their_command"] == []
 
 
 def test_outcome_rules():

@@ -21,6 +21,8 @@ fwuav_mpc:
     formulation: paper
     # knot weights W_i of the cost: boundaries (1 at the period boundaries, 3e-4 inside; meets the issue-#11 errors) | paper (10^linspace(-0.5, 1, N_p)); docs/model.md §8.2 (a string)
     weighting: boundaries
+    # whether the prediction's joint motion carries dDelta/dt: with | without (the authors' kinematics; fly it with sim_node delta_rates:=without); empty: the reference's; docs/model.md §3.3 (a string)
+    delta_rates: ""
     # box bound on every Delta value [rad]; 0: the formulation's (0.2 paper, 0.25 authors) (a number in [0, 1.5])
     delta_bound_rad: 0.0
     # wall-clock safety cap of one solve [s]; flagged in the status when it binds (a number in [0.01, 3600])

@@ -10,6 +10,7 @@ from scipy.optimize import minimize
 from fwuav_mpc.studies.bench import closed_loop
 from fwuav_mpc.control.solver import MpcSolver, SolverOptions, box_qp, ineq_qp, jacobian
 from fwuav_mpc.control.problem import knot_states, knots_of, problem_from, weighted_error
+from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.scenario import load_scenario
 from fwuav_sim.session import Session, SimSettings
@@ -23,6 +24,28 @@ def authors(orbit):
 @pytest.fixture
 def rng():
     return np.random.default_rng(11)
+
+
+def test_delta_rates_reach_the_prediction(orbit):
+    """MpcProblem.delta_rates (default: the reference scenario's, 'with') is what its predictions
+    fly: a 'without' problem predicts the flight of DeltaSchedule(rates='without'); bad names refused."""
+    from dataclasses import replace
+
+    from fwuav_sim.model.simulate import simulate
+
+    assert problem_from(orbit).delta_rates == "with"
+    assert problem_from(replace(orbit, delta_rates="without")).delta_rates == "without"
+    without = problem_from(orbit, formulation="authors", delta_rates="without")
+    z = 0.002 * np.sin(np.arange(without.n_z))
+    X = knot_states(without, orbit.state0, 0.0, z)[0]
+    assert np.all(np.isfinite(X))
+    d = DeltaSchedule(knots_of(without, z), 0.0, without.T_s / without.n_s, "psi_m", "without")
+    tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 2, 100, delta=d)
+    np.testing.assert_array_equal(X[-1], tr.state_at(200).to_vector()[0])
+    with_rates = knot_states(problem_from(orbit, formulation="authors"), orbit.state0, 0.0, z)[0]
+    assert np.abs(with_rates[-1] - X[-1]).max() > 1e-6
+    with pytest.raises(ParameterError, match=r"delta_rates: must be one of with, without, got 'no'"):
+        problem_from(orbit, delta_rates="no")
 
 
 def test_formulations_set_the_sixth_control_and_the_bounds(orbit, authors):
@@ -114,10 +137,13 @@ def test_the_command_line_names_the_same_formulations_and_weightings():
     """The verbs spell the names out (their parsers run before the workspace is built)."""
     import argparse
 
+    from fwuav_sim.model.kinematics import DELTA_RATES
+
     from fwuav_mpc.control.problem import FORMULATIONS, WEIGHTINGS
     from fwuav_mpc.verb import bench, demo
 
     assert demo.FORMULATIONS == tuple(FORMULATIONS) and demo.WEIGHTINGS == WEIGHTINGS
+    assert demo.DELTA_RATES == DELTA_RATES
     p = argparse.ArgumentParser()
     bench.add_arguments(p)
     assert next(a for a in p._actions if a.dest == "formulation").choices == tuple(FORMULATIONS)

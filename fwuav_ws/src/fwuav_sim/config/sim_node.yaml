@@ -31,6 +31,8 @@ fwuav_sim:
     n_s: 10
     # what a command's sixth Delta acts on: psi_0 (the paper) | psi_m (the authors' code; the MPC's formulation authors); docs/model.md §3.3 (a string)
     sixth_control: psi_0
+    # whether the joint motion carries the rates of Delta: with | without (the authors' kinematics; the MPC's delta_rates); empty: the scenario's; docs/model.md §3.3 (a string)
+    delta_rates: ""
     # free-running: wait (up to command_timeout_s) for the first period's command, then run free (for mpc_node ahead:=true) (true or false)
     wait_first_command: false
     # before the first period, wait for this many body-state subscribers (e.g. 1 for a recorder) (an integer in [0, 1000])

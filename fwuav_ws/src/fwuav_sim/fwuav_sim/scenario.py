@@ -2,7 +2,8 @@
 
 Layout (every key is checked; unknown keys are refused)::
 
-    model:        {variant: paper|consistent, n_stations: 50}            # optional
+    model:        {variant: paper|consistent, n_stations: 50,             # optional
+                   delta_rates: with|without}  # dDelta/dt in the joint motion (docs/model.md §3.3)
     kinematics:   {f, beta, right: {phi_m, phi_K, phi_0, theta_m, theta_C, theta_0, theta_a,
                    psi_m, psi_a, psi_0, psi_N}, left: {...} (defaults to right),
                    abdomen: {theta_A_m, theta_A_0, theta_A_a}}
@@ -21,7 +22,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from fwuav_sim.model.kinematics import AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
+from fwuav_sim.model.kinematics import DELTA_RATES, AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
 from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
@@ -45,6 +46,7 @@ class Scenario:
     envelope: Envelope
     delta: DeltaSchedule | None
     text: str
+    delta_rates: str = DELTA_RATES[0]  #: whether the joint motion carries dDelta/dt (docs/model.md §3.3)
 
 
 def _mapping(value: Any, path: str, required: set[str], optional: set[str] = frozenset()) -> dict:
@@ -117,7 +119,7 @@ def _rotation(value: Any, path: str) -> np.ndarray:
     return R
 
 
-def _delta(value: Any, path: str, T: float) -> DeltaSchedule:
+def _delta(value: Any, path: str, T: float, rates: str) -> DeltaSchedule:
     data = _mapping(value, path, {"periods"}, {"n_s"})
     n_s = data.get("n_s", 10)
     if isinstance(n_s, bool) or not isinstance(n_s, int) or n_s < 1:
@@ -131,7 +133,7 @@ def _delta(value: Any, path: str, T: float) -> DeltaSchedule:
             raise ScenarioError(f"{path}.periods[{p}]: Delta must be 0 at both period boundaries (docs/model.md §8)")
         blocks.append(knots[:, :-1])
     knots = np.concatenate(blocks + [np.zeros((6, 1))], axis=1)[None]
-    return DeltaSchedule(knots=knots, t0_s=0.0, dt_s=T / n_s)
+    return DeltaSchedule(knots=knots, t0_s=0.0, dt_s=T / n_s, rates=rates)
 
 
 def parse_scenario(text: str, source: str = "scenario") -> Scenario:
@@ -144,7 +146,10 @@ def parse_scenario(text: str, source: str = "scenario") -> Scenario:
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
 
-    m = _mapping(doc.get("model", {}), "model", set(), {"variant", "n_stations"})
+    m = _mapping(doc.get("model", {}), "model", set(), {"variant", "n_stations", "delta_rates"})
+    delta_rates = m.get("delta_rates", DELTA_RATES[0])
+    if delta_rates not in DELTA_RATES:
+        raise ScenarioError(f"model.delta_rates: must be one of {', '.join(DELTA_RATES)}, got {delta_rates!r}")
     try:
         model = make_model(variant=m.get("variant", "paper"), n_stations=m.get("n_stations"))
     except ParameterError as exc:
@@ -176,8 +181,8 @@ def parse_scenario(text: str, source: str = "scenario") -> Scenario:
     if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
         raise ScenarioError(f"simulation.substeps_per_period: expected an integer >= 1, got {substeps!r}")
     envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
-    delta = _delta(doc["delta"], "delta", 1.0 / kin.f) if "delta" in doc else None
-    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text)
+    delta = _delta(doc["delta"], "delta", 1.0 / kin.f, delta_rates) if "delta" in doc else None
+    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates)
 
 
 def with_variant(scenario: Scenario, variant: str) -> Scenario:

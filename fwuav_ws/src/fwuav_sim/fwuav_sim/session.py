@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
+from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.model.simulate import simulate
@@ -42,7 +42,9 @@ class SimSettings:
     period with Delta = 0 and a warning, 'stop' ends the run. delta_bound_rad: largest |Delta|
     accepted in a command. n_s: knot intervals per period of a command (docs/model.md §8).
     sixth_control: what a command's sixth Delta acts on: 'psi_0' (the paper) or 'psi_m' (the
-    authors' code, the MPC's formulation 'authors'; docs/model.md §3.3). wait_first_command:
+    authors' code, the MPC's formulation 'authors'; docs/model.md §3.3). delta_rates: whether the
+    joint motion carries dDelta/dt, 'with' (default) or 'without' (the authors' kinematics;
+    docs/model.md §3.3). wait_first_command:
     free-running, wait (up to command_timeout_s, then on_timeout) for the first period's command
     and run free from there: the start-up of a controller that solves one period ahead.
     """
@@ -58,6 +60,7 @@ class SimSettings:
     n_s: int = 10
     sixth_control: str = "psi_0"
     wait_first_command: bool = False
+    delta_rates: str = DELTA_RATES[0]
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -77,6 +80,8 @@ class SimSettings:
         if self.sixth_control not in SIXTH_CONTROL_TARGETS:
             raise ParameterError(f"sixth_control: must be one of {', '.join(SIXTH_CONTROL_TARGETS)}, "
                                  f"got {self.sixth_control!r}")
+        if self.delta_rates not in DELTA_RATES:
+            raise ParameterError(f"delta_rates: must be one of {', '.join(DELTA_RATES)}, got {self.delta_rates!r}")
 
 
 class CommandError(ValueError):
@@ -248,7 +253,7 @@ class Session:
         delta = None
         if knots is not None:
             delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=self.T_s / (knots.shape[1] - 1),
-                                  sixth=self.settings.sixth_control)
+                                  sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
         traj = simulate(sc.model, sc.kinematics, self.state, 1, S, delta=delta, t0_s=t0,
                         envelope=sc.envelope, diagnostics=True)
         rows = traj.rows_of(0)

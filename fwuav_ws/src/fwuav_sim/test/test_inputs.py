@@ -57,6 +57,7 @@ def _set(doc: dict, path: str, value) -> dict:
     ("initial_state.x_dot", [0.0, 1.0], r"initial_state\.x_dot: expected shape"),
     ("initial_state.R", {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1.01]]}, r"initial_state\.R\.matrix: not a rotation"),
     ("model.variant", "exact", r"model\.variant"),
+    ("model.delta_rates", "none", r"model\.delta_rates: must be one of with, without, got 'none'"),
     ("simulation.substeps_per_period", 0, r"simulation\.substeps_per_period"),
     ("simulation.envelope", {"max_rate": -1.0}, r"simulation\.envelope\.max_rate"),
     ("extra", 1, r"extra: unknown key"),
@@ -86,6 +87,19 @@ def test_delta_must_vanish_at_period_boundaries():
     doc["delta"] = {"n_s": 10, "periods": [knots.tolist()]}
     with pytest.raises(ScenarioError, match=r"delta\.periods\[0\]"):
         parse_scenario(yaml.safe_dump(doc))
+
+
+@pytest.mark.parametrize("rates", [None, "with", "without"])
+def test_model_delta_rates_reaches_the_scenario_and_its_delta(rates):
+    """model.delta_rates (default with) is the scenario's, and its delta schedule flies with it."""
+    doc = _doc()
+    if rates is not None:
+        doc.setdefault("model", {})["delta_rates"] = rates
+    knots = np.zeros((6, 11))
+    knots[0, 1:-1] = 0.01
+    doc["delta"] = {"n_s": 10, "periods": [knots.tolist()]}
+    sc = parse_scenario(yaml.safe_dump(doc))
+    assert sc.delta_rates == sc.delta.rates == (rates or "with")
 
 
 @pytest.mark.parametrize("name", ["hover_abdomen", "hover_no_abdomen", "paper_initial_uncontrolled"])

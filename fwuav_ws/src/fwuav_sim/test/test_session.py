@@ -218,3 +218,21 @@ def test_a_command_for_this_period_or_the_next_is_accepted(named, accepted):
     else:
         with pytest.raises(CommandError, match=f"period_index {named}: expected {current}"):
             check_command(*args)
+
+
+@pytest.mark.parametrize("rates", ["with", "without"])
+def test_delta_rates_act_where_the_settings_say(hover_abdomen, rates):
+    """SimSettings.delta_rates chooses whether the joint motion carries dDelta/dt (docs/model.md
+    §3.3): the period flown equals simulate() with a DeltaSchedule of that choice, and the two differ."""
+    knots = np.zeros((6, N_S + 1))
+    knots[0, 1:-1] = 0.02 * np.sin(np.arange(1, N_S))
+    flown = Session(hover_abdomen, SimSettings(delta_rates=rates)).fly_period(knots).state.x[-1]
+    sc = hover_abdomen
+    flights = {}
+    for choice in ("with", "without"):
+        d = DeltaSchedule(knots[None], t0_s=0.0, dt_s=float(sc.kinematics.T) / N_S, rates=choice)
+        flights[choice] = simulate(sc.model, sc.kinematics, sc.state0, 1, 100, delta=d, envelope=sc.envelope).x[0, -1]
+    assert np.array_equal(flown, flights[rates])
+    assert np.abs(flights["with"] - flights["without"]).max() > 1e-7
+    with pytest.raises(ParameterError, match=r"delta_rates: must be one of with, without, got 'off'"):
+        SimSettings(delta_rates="off")

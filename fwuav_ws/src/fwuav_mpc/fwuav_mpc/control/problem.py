@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import N_DELTA, DeltaSchedule, FlappingKinematics
+from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, DeltaSchedule, FlappingKinematics
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel
 from fwuav_sim.model.simulate import simulate
@@ -79,6 +79,8 @@ class MpcProblem:
         included, where Delta = 0); None: no such limit (the formulation's when not given: 'authors'
         0.05 rad; 'paper' none; 0 or less: none).
     weighting: the knot weights W_i, 'boundaries' (default) or 'paper' (module docstring, WEIGHTINGS).
+    delta_rates: whether the prediction's joint motion carries dDelta/dt, 'with' (default) or
+        'without' (the authors' kinematics, docs/model.md §3.3); the plant should fly the same.
     """
 
     model: FlightModel
@@ -93,9 +95,12 @@ class MpcProblem:
     formulation: str = "paper"
     delta_step_rad: float | None = None
     weighting: str = WEIGHTINGS[0]
+    delta_rates: str = DELTA_RATES[0]
 
     def __post_init__(self) -> None:
         check_weighting(self.weighting)
+        if self.delta_rates not in DELTA_RATES:
+            raise ParameterError(f"delta_rates: must be one of {', '.join(DELTA_RATES)}, got {self.delta_rates!r}")
         if self.formulation not in FORMULATIONS:
             raise ParameterError(f"formulation: must be one of {', '.join(FORMULATIONS)}, got {self.formulation!r}")
         _, bound, step = FORMULATIONS[self.formulation]
@@ -123,8 +128,9 @@ class MpcProblem:
         return FORMULATIONS[self.formulation][0]
 
     def delta_schedule(self, knots: np.ndarray, t0_s) -> DeltaSchedule:
-        """The Delta schedule of knots (B, 6, M + 1) from t0_s, with this formulation's sixth control."""
-        return DeltaSchedule(knots, t0_s, self.T_s / self.n_s, self.sixth)
+        """The Delta schedule of knots (B, 6, M + 1) from t0_s, with this formulation's sixth control
+        and the problem's delta_rates."""
+        return DeltaSchedule(knots, t0_s, self.T_s / self.n_s, self.sixth, self.delta_rates)
 
     def step_constraints(self) -> tuple[np.ndarray, float] | None:
         """(G, s): the per-interval limit as |G z| <= s, G (P * 6 * N_s, n_z) the knot differences of
@@ -167,12 +173,14 @@ class MpcProblem:
 
 
 def problem_from(orbit: Scenario, **kw) -> MpcProblem:
-    """The problem with the reference orbit of a hover scenario (its initial state and kinematics)."""
+    """The problem with the reference orbit of a hover scenario (its initial state and kinematics;
+    its delta_rates unless given)."""
     n_s = kw.get("n_s", 10)
     S = kw.get("substeps_per_period", orbit.substeps_per_period)
     traj = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S)
     X = traj.rows_of(0).to_vector()
     kw.setdefault("substeps_per_period", S)
+    kw.setdefault("delta_rates", orbit.delta_rates)
     return MpcProblem(model=orbit.model, kinematics=orbit.kinematics, X_ref=X[:: S // n_s], **kw)
 
 

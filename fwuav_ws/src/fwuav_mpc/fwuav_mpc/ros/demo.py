@@ -44,11 +44,13 @@ def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
 
-def demo_scenario(out: Path, variant: str, periods: int) -> Path:
+def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with") -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
-    the controller's) with the paper's initial state; written next to the results."""
+    the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3);
+    written next to the results."""
     doc = yaml.safe_load(resolve(REFERENCE[variant]).read_text())
     doc.pop("orbit", None)
+    doc.setdefault("model", {})["delta_rates"] = delta_rates
     doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
     doc["simulation"] = {"periods": periods, "substeps_per_period": 100}
     path = out / "scenario.yaml"
@@ -125,7 +127,8 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
             continue  # outcome() reports a period without a command
         s0 = BodyState.from_vector(X[p * S])
         knots = by_period[p]
-        delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth)
+        delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth,
+                              rates=sc.delta_rates)
         tr = simulate(sc.model, sc.kinematics, s0, 1, S, delta=delta, t0_s=p * T)
         end = tr.state_at(S).to_vector()[0]
         if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
@@ -233,9 +236,10 @@ def main(args) -> int:
                                     ("formulation", getattr(args, "formulation", None)),
                                     ("weighting", getattr(args, "weighting", None)),
                                     ("extra_starts", getattr(args, "extra_starts", None)),
-                                    ("seed", getattr(args, "seed", None))) if v is not None}
+                                    ("seed", getattr(args, "seed", None)),
+                                    ("delta_rates", getattr(args, "delta_rates", None))) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods)
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"))
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
     wall = time.perf_counter() - t0
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)

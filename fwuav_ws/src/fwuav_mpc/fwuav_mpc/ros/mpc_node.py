@@ -47,6 +47,9 @@ PARAMS = [
           "sixth_control:=psi_m); docs/model.md §8"),
     Param("weighting", "boundaries", "knot weights W_i of the cost: boundaries (1 at the period boundaries, 3e-4 "
           "inside; meets the issue-#11 errors) | paper (10^linspace(-0.5, 1, N_p)); docs/model.md §8.2"),
+    Param("delta_rates", "", "whether the prediction's joint motion carries dDelta/dt: with | without (the "
+          "authors' kinematics; fly it with sim_node delta_rates:=without); empty: the reference's; "
+          "docs/model.md §3.3"),
     Param("delta_bound_rad", 0.0, "box bound on every Delta value [rad]; 0: the formulation's (0.2 paper, 0.25 authors)",
           (0.0, 1.5)),
     Param("time_budget_s", 600.0, "wall-clock safety cap of one solve [s]; flagged in the status when it binds",
@@ -73,7 +76,8 @@ class MpcNode(Node):
             orbit = with_variant(orbit, v["variant"])
         self.problem = problem_from(orbit, n_s=v["n_s"], horizon_periods=v["horizon_periods"],
                                     substeps_per_period=v["substeps_per_period"], formulation=v["formulation"],
-                                    weighting=v["weighting"], delta_bound_rad=v["delta_bound_rad"] or None)
+                                    weighting=v["weighting"], delta_bound_rad=v["delta_bound_rad"] or None,
+                                    delta_rates=v["delta_rates"] or orbit.delta_rates)
         self.solver = MpcSolver(self.problem, SolverOptions(max_iterations=v["max_iterations"],
                                                             max_jacobians=v["max_jacobians"],
                                                             time_budget_s=v["time_budget_s"],

@@ -17,11 +17,11 @@ from fwuav_mpc.control.problem import first_period_knots, problem_from, shifted,
 def closed_loop(problem, options: SolverOptions, periods: int, initial: str | Scenario = "paper_initial") -> dict:
     """Fly ``periods`` periods under MPC from ``initial`` (a scenario or its name); the error at every
     boundary and every solve's record. The flight applies Delta as the problem's formulation does
-    (its sixth control), with the problem's substeps per period."""
+    (its sixth control, its delta_rates), with the problem's substeps per period."""
     solver = MpcSolver(problem, options)
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, SimSettings(substeps_per_period=problem.substeps_per_period,
-                                            sixth_control=problem.sixth))
+                                            sixth_control=problem.sixth, delta_rates=problem.delta_rates))
     errors = [float(weighted_error(problem, session.state, 0.0)[0])]
     solves, z = [], None
     for _ in range(periods):

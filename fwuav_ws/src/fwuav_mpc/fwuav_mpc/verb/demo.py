@@ -18,6 +18,7 @@ DESCRIPTION = ("Flies the paper's initial state with MPC (in lock-step, or with 
 #: is built; a test checks they are the same).
 FORMULATIONS = ("paper", "authors")
 WEIGHTINGS = ("boundaries", "paper")
+DELTA_RATES = ("with", "without")  #: kinematics.DELTA_RATES (a test checks it)
 
 
 def one_of(names: tuple[str, ...]):
@@ -33,6 +34,7 @@ def one_of(names: tuple[str, ...]):
 
 formulation = one_of(FORMULATIONS)
 weighting = one_of(WEIGHTINGS)
+delta_rates = one_of(DELTA_RATES)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -54,6 +56,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--weighting", type=weighting, default=None, metavar="{boundaries,paper}",
                         help="knot weights of the MPC cost (docs/model.md §8.2): boundaries (default: the period "
                              "boundaries, where the error is measured) or paper (10^linspace(-0.5, 1, 20))")
+    parser.add_argument("--delta-rates", type=delta_rates, default=None, metavar="{with,without}",
+                        help="whether simulator and MPC fly the rates of Delta in the joint motion (docs/model.md "
+                             "§3.3): with (default) or without (the authors' kinematics, as in the published run)")
     parser.add_argument("--extra-starts", type=ranged(int, 0, 100), default=None,
                         help="work budget: MPC descents besides the warm start, 0..100 (default: the node's, 2)")
     parser.add_argument("--seed", type=ranged(int, 0, 2**31 - 1), default=None,

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import sys
 import time
+from dataclasses import replace
 
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
@@ -40,13 +41,15 @@ PARAMS = [
     Param("n_s", 10, "knot intervals per period in a command (docs/model.md §8)", RANGES["n_s"]),
     Param("sixth_control", "psi_0", "what a command's sixth Delta acts on: psi_0 (the paper) | psi_m (the authors' "
           "code; the MPC's formulation authors); docs/model.md §3.3"),
+    Param("delta_rates", "", "whether the joint motion carries the rates of Delta: with | without (the "
+          "authors' kinematics; the MPC's delta_rates); empty: the scenario's; docs/model.md §3.3"),
     Param("wait_first_command", False, "free-running: wait (up to command_timeout_s) for the first period's "
           "command, then run free (for mpc_node ahead:=true)"),
     Param("wait_for_subscribers", 0, "before the first period, wait for this many body-state subscribers "
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
 ]
-NODE_KEYS = ("scenario", "variant", "wait_for_subscribers", "startup_timeout_s")  # not SimSettings fields
+NODE_KEYS = ("scenario", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s")  # resolved here
 
 
 class SimNode(Node):
@@ -61,6 +64,7 @@ class SimNode(Node):
             raise ScenarioError(f"scenario: {exc}") from None
         if values["variant"]:
             scenario = with_variant(scenario, values["variant"])
+        self.settings = replace(self.settings, delta_rates=values["delta_rates"] or scenario.delta_rates)
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
         self.dims = body_dimensions()
