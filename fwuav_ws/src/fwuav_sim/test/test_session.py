@@ -182,26 +182,31 @@ def test_start_up_wait_for_a_controller(lockstep, wait_s, publishers, on_timeout
         assert v.message == f"no controller publishing on {TOPIC} after 1 s: stopping (on_timeout = stop)"
 
 
-@pytest.mark.parametrize("sixth", ["psi_0", "psi_m"])
-def test_the_sixth_control_acts_where_the_settings_say(hover_abdomen, sixth):
-    """SimSettings.sixth_control chooses what a command's sixth Delta acts on (docs/model.md §3.3):
-    the period flown equals simulate() with a DeltaSchedule of that target, and the two differ."""
+@pytest.mark.parametrize("setting, field, choices", [("sixth_control", "sixth", ("psi_0", "psi_m")),
+                                                     ("delta_rates", "rates", ("with", "without"))])
+@pytest.mark.parametrize("pick", [0, 1])
+def test_the_delta_options_act_where_the_settings_say(hover_abdomen, setting, field, choices, pick):
+    """SimSettings.sixth_control chooses what a command's sixth Delta acts on, SimSettings.delta_rates
+    whether the joint motion carries dDelta/dt (docs/model.md §3.3): the period flown equals
+    simulate() with a DeltaSchedule of that choice, and the two choices differ."""
     knots = np.zeros((6, N_S + 1))
     knots[5, 1:-1] = 0.05
-    s = Session(hover_abdomen, SimSettings(sixth_control=sixth))
+    s = Session(hover_abdomen, SimSettings(**{setting: choices[pick]}))
     flown = s.fly_period(knots).state.x[-1]
     sc = hover_abdomen
     flights = {}
-    for target in ("psi_0", "psi_m"):
-        d = DeltaSchedule(knots[None], t0_s=0.0, dt_s=float(sc.kinematics.T) / N_S, sixth=target)
-        flights[target] = simulate(sc.model, sc.kinematics, sc.state0, 1, 100, delta=d, envelope=sc.envelope).x[0, -1]
-    assert np.array_equal(flown, flights[sixth])
-    assert np.abs(flights["psi_0"] - flights["psi_m"]).max() > 1e-7
+    for choice in choices:
+        d = DeltaSchedule(knots[None], t0_s=0.0, dt_s=float(sc.kinematics.T) / N_S, **{field: choice})
+        flights[choice] = simulate(sc.model, sc.kinematics, sc.state0, 1, 100, delta=d, envelope=sc.envelope).x[0, -1]
+    assert np.array_equal(flown, flights[choices[pick]])
+    assert np.abs(flights[choices[0]] - flights[choices[1]]).max() > 1e-7
 
 
-def test_an_unknown_sixth_control_target_is_refused():
+def test_an_unknown_sixth_control_or_delta_rates_is_refused():
     with pytest.raises(ParameterError, match=r"sixth_control: must be one of psi_0, psi_m, got 'psi_x'"):
         SimSettings(sixth_control="psi_x")
+    with pytest.raises(ParameterError, match=r"delta_rates: must be one of with, without, got 'off'"):
+        SimSettings(delta_rates="off")
 
 
 @pytest.mark.parametrize("named, accepted", [(4, True), (5, True), (6, False), (3, False)])
@@ -218,21 +223,3 @@ def test_a_command_for_this_period_or_the_next_is_accepted(named, accepted):
     else:
         with pytest.raises(CommandError, match=f"period_index {named}: expected {current}"):
             check_command(*args)
-
-
-@pytest.mark.parametrize("rates", ["with", "without"])
-def test_delta_rates_act_where_the_settings_say(hover_abdomen, rates):
-    """SimSettings.delta_rates chooses whether the joint motion carries dDelta/dt (docs/model.md
-    §3.3): the period flown equals simulate() with a DeltaSchedule of that choice, and the two differ."""
-    knots = np.zeros((6, N_S + 1))
-    knots[0, 1:-1] = 0.02 * np.sin(np.arange(1, N_S))
-    flown = Session(hover_abdomen, SimSettings(delta_rates=rates)).fly_period(knots).state.x[-1]
-    sc = hover_abdomen
-    flights = {}
-    for choice in ("with", "without"):
-        d = DeltaSchedule(knots[None], t0_s=0.0, dt_s=float(sc.kinematics.T) / N_S, rates=choice)
-        flights[choice] = simulate(sc.model, sc.kinematics, sc.state0, 1, 100, delta=d, envelope=sc.envelope).x[0, -1]
-    assert np.array_equal(flown, flights[rates])
-    assert np.abs(flights["with"] - flights["without"]).max() > 1e-7
-    with pytest.raises(ParameterError, match=r"delta_rates: must be one of with, without, got 'off'"):
-        SimSettings(delta_rates="off")
