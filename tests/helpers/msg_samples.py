@@ -54,7 +54,7 @@ def samples() -> dict[str, Any]:
         "SimulatorInfo": fm.SimulatorInfo(
             header=_header(7, "fwuav_ned"), scenario="paper_initial", reference="hover_abdomen", variant="consistent",
             period_s=0.0850517, frequency_hz=11.7575390321, substeps_per_period=200, n_s=20, time_tolerance_s=1e-9,
-            delta_bound_rad=0.45, sixth_control="psi_m", lockstep=True, real_time_factor=0.25, wait_first_command=True,
+            delta_bound_rad=0.45, sixth_control="psi_m", delta_rates="without", lockstep=True, real_time_factor=0.25, wait_first_command=True,
             command_timeout_s=12.5, on_timeout="stop", wait_for_controller_s=30.0),
     }
 

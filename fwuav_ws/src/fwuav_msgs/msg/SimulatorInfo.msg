@@ -23,6 +23,9 @@ float64 time_tolerance_s
 # The largest |Delta| accepted [rad]; what the sixth Delta acts on: "psi_0" (the paper) or "psi_m".
 float64 delta_bound_rad
 string sixth_control
+# Whether the joint motion carries the rates of Delta: "with" (this project) or "without" (the
+# authors' kinematics, docs/model.md §3.3).
+string delta_rates
 
 # Lock-step: the simulator waits at every boundary up to command_timeout_s [s] for that period's
 # command; free-running: it runs at real_time_factor and flies Delta = 0 in a period whose command

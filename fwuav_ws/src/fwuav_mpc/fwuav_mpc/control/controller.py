@@ -22,7 +22,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
+from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
@@ -52,6 +52,8 @@ class ControlSetup:
     substeps_per_period: the simulator's integrator steps per period.
     n_s: knot intervals per period of a command. sixth_control: what the sixth Delta acts on.
     delta_bound_rad: the largest |Delta| the simulator accepts [rad].
+    delta_rates: whether the plant's joint motion carries dDelta/dt, ``with`` or ``without`` (the
+    authors' kinematics, docs/model.md §3.3); "": the reference's own (``rates``).
     """
 
     reference: str = REFERENCE["paper"]
@@ -60,8 +62,11 @@ class ControlSetup:
     n_s: int = 10
     sixth_control: str = "psi_0"
     delta_bound_rad: float = 0.5
+    delta_rates: str = ""
 
     def __post_init__(self) -> None:
+        if self.delta_rates not in ("", *DELTA_RATES):
+            raise ParameterError(f"delta_rates: must be one of {', '.join(DELTA_RATES)}, got {self.delta_rates!r}")
         if self.variant not in ("", "paper", "consistent"):
             raise ParameterError(f"variant: must be paper or consistent, got {self.variant!r}")
         if not (isinstance(self.n_s, int) and 1 <= self.n_s <= 1000):
@@ -81,6 +86,15 @@ class ControlSetup:
         """The reference hover orbit, with the plant's variant."""
         orbit = load_scenario(self.reference)
         return with_variant(orbit, self.variant) if self.variant else orbit
+
+    @property
+    def rates(self) -> str:
+        """The plant's delta_rates, resolved ("" is the reference's)."""
+        return self.delta_rates or self.orbit.delta_rates
+
+    def schedule(self, knots: np.ndarray, t0_s) -> DeltaSchedule:
+        """The Delta schedule of knots (B, 6, n_s + 1) from t0_s [s] as the plant applies it."""
+        return DeltaSchedule(knots, t0_s, self.T_s / self.n_s, self.sixth_control, self.rates)
 
     @property
     def T_s(self) -> float:
@@ -118,7 +132,7 @@ class ControlSetup:
         """The next boundary state after one period flown from ``state`` with ``knots`` (6, n_s + 1)
         by the plant model (the reference's model, these substeps and sixth control); ParameterError
         if the flight leaves the envelope. What a controller one period ahead starts from."""
-        delta = DeltaSchedule(np.asarray(knots, dtype=float)[None], t0_s, self.T_s / self.n_s, self.sixth_control)
+        delta = self.schedule(np.asarray(knots, dtype=float)[None], t0_s)
         orbit = self.orbit
         traj = simulate(orbit.model, orbit.kinematics, state, 1, self.substeps_per_period, delta=delta,
                         t0_s=t0_s, envelope=orbit.envelope)
@@ -197,7 +211,7 @@ class MpcController(Controller):
         self.problem = problem_from(setup.orbit, n_s=setup.n_s, substeps_per_period=setup.substeps_per_period,
                                     horizon_periods=horizon_periods, weighting=weighting,
                                     formulation=formulation or FORMULATION_OF[setup.sixth_control],
-                                    delta_bound_rad=delta_bound_rad)
+                                    delta_bound_rad=delta_bound_rad, delta_rates=setup.rates)
         if self.problem.sixth != setup.sixth_control:
             raise ParameterError(f"formulation: {self.problem.formulation} puts the sixth control on "
                                  f"{self.problem.sixth}, the simulator on {setup.sixth_control}")

@@ -36,7 +36,8 @@ class Flight(NamedTuple):
 def sim_settings(setup: ControlSetup) -> SimSettings:
     """The simulator's settings that a ControlSetup describes."""
     return SimSettings(substeps_per_period=setup.substeps_per_period, n_s=setup.n_s,
-                       sixth_control=setup.sixth_control, delta_bound_rad=setup.delta_bound_rad)
+                       sixth_control=setup.sixth_control, delta_bound_rad=setup.delta_bound_rad,
+                       delta_rates=setup.rates)
 
 
 def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> Flight:

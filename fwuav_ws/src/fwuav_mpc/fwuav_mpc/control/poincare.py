@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import N_DELTA, DeltaSchedule, FlappingKinematics
+from fwuav_sim.model.kinematics import N_DELTA, FlappingKinematics
 from fwuav_sim.model.lie import expm_so3
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
@@ -51,7 +51,7 @@ def one_period(setup: ControlSetup, dx: np.ndarray, u: np.ndarray) -> np.ndarray
     B = dx.shape[0]
     orbit = setup.orbit
     knots = np.stack([setup.knots_from_interior(ui) for ui in u])
-    delta = DeltaSchedule(knots, 0.0, setup.T_s / setup.n_s, setup.sixth_control)
+    delta = setup.schedule(knots, 0.0)
     kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
     traj = simulate(orbit.model, kin, perturbed(setup, dx), 1, setup.substeps_per_period, delta=delta,
                     envelope=orbit.envelope)
@@ -72,7 +72,7 @@ def jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _cache_path(setup: ControlSetup) -> Path:
-    key = repr((setup.reference, setup.variant, setup.substeps_per_period, setup.n_s, setup.sixth_control,
+    key = repr((setup.reference, setup.variant, setup.substeps_per_period, setup.n_s, setup.sixth_control, setup.rates,
                 STATE_STEP, INPUT_STEP, setup.orbit.text))
     root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fwuav"
     return root / f"poincare-{hashlib.sha256(key.encode()).hexdigest()[:16]}.npz"

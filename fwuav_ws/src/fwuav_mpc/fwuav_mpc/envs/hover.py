@@ -23,7 +23,7 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from fwuav_sim.model.kinematics import N_DELTA, DeltaSchedule, FlappingKinematics
+from fwuav_sim.model.kinematics import N_DELTA, FlappingKinematics
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.scenario import load_scenario
@@ -64,7 +64,7 @@ def fly_batch(setup: ControlSetup, states: BodyState, periods: np.ndarray, actio
     knots = np.stack([setup.knots_from_interior(a) for a in actions])
     T = setup.T_s
     t0 = np.asarray(periods, dtype=float) * T
-    delta = DeltaSchedule(knots, t0, T / setup.n_s, setup.sixth_control)
+    delta = setup.schedule(knots, t0)
     kin = setup.orbit.kinematics
     kin = FlappingKinematics.stack([kin] * B) if B > 1 else kin
     traj = simulate(setup.orbit.model, kin, states, 1, setup.substeps_per_period, delta=delta, t0_s=t0,

@@ -54,6 +54,8 @@ COMMON = [
     Param("n_s", 10, "knot intervals per period", (2, 100)),
     Param("sixth_control", "", "what the sixth Delta acts on: psi_0 | psi_m, as the simulator's sixth_control; "
           "empty: the MPC formulation's (psi_0 for paper, psi_m for authors)"),
+    Param("delta_rates", "", "whether the plant's joint motion carries dDelta/dt: with | without (the authors' "
+          "kinematics; fly it with sim_node delta_rates:=without); empty: the reference's; docs/model.md §3.3"),
     Param("periods", 0, "answer periods 0 .. periods-1 only; 0 = every period", (0, 10_000_000)),
     Param("ahead", False, "answer one period ahead, from the next boundary state predicted with the command "
           "sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each "
@@ -80,14 +82,14 @@ MPC = [
 ]
 PARAMS = COMMON + MPC
 #: The simulator contract's fields (SimulatorInfo) that must equal this node's setup.
-CONTRACT = ("reference", "variant", "substeps_per_period", "n_s", "sixth_control")
+CONTRACT = ("reference", "variant", "substeps_per_period", "n_s", "sixth_control", "delta_rates")
 
 
 def setup_of(v: dict) -> ControlSetup:
     """The ControlSetup the node's parameters describe."""
     sixth = v["sixth_control"] or FORMULATIONS[v["formulation"]][0]
     return ControlSetup(reference=v["reference"], variant=v["variant"], substeps_per_period=v["substeps_per_period"],
-                        n_s=v["n_s"], sixth_control=sixth)
+                        n_s=v["n_s"], sixth_control=sixth, delta_rates=v["delta_rates"])
 
 
 def options_of(v: dict) -> dict:
@@ -134,7 +136,7 @@ class ControllerNode(Node):
         """Compare the simulator's contract with this node's setup; one line per difference."""
         mine = {"reference": self.setup.reference, "variant": self.setup.variant or self.setup.orbit.model.aero.variant,
                 "substeps_per_period": self.setup.substeps_per_period, "n_s": self.setup.n_s,
-                "sixth_control": self.setup.sixth_control}
+                "sixth_control": self.setup.sixth_control, "delta_rates": self.setup.rates}
         for key in CONTRACT:
             theirs = getattr(msg, key)
             if theirs != mine[key] and not (key == "reference" and theirs == ""):
@@ -166,8 +168,7 @@ class ControllerNode(Node):
         """The error of this body state (msg, as ``s``) against the reference orbit (tracking.tracking_error)."""
         S = int(msg.substeps_per_period) or self.setup.substeps_per_period
         if S not in self.X_ref:
-            self.X_ref[S] = ControlSetup(self.setup.reference, self.setup.variant, S, 1,
-                                         self.setup.sixth_control).X_ref
+            self.X_ref[S] = replace(self.setup, substeps_per_period=S, n_s=1).X_ref
         e = tracking_error(s.to_vector(), np.array([msg.substep_index]), self.X_ref[S])
         self.pub["tracking_error"].publish(ros_io.tracking_error_message(
             msg, e.position_m[0], e.attitude_rad[0], e.velocity_mps[0], e.angular_velocity_radps[0], e.weighted[0]))

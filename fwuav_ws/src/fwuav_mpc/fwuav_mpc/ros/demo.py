@@ -45,11 +45,13 @@ def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
 
-def demo_scenario(out: Path, variant: str, periods: int) -> Path:
+def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with") -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
-    the controller's) with the paper's initial state; written next to the results."""
+    the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3);
+    written next to the results."""
     doc = yaml.safe_load(resolve(REFERENCE[variant]).read_text())
     doc.pop("orbit", None)
+    doc.setdefault("model", {})["delta_rates"] = delta_rates
     doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
     doc["simulation"] = {"periods": periods, "substeps_per_period": 100}
     path = out / "scenario.yaml"
@@ -129,7 +131,8 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
             continue  # outcome() reports a period without a command
         s0 = BodyState.from_vector(X[p * S])
         knots = by_period[p]
-        delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth)
+        delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth,
+                              rates=sc.delta_rates)
         tr = simulate(sc.model, sc.kinematics, s0, 1, S, delta=delta, t0_s=p * T)
         end = tr.state_at(S).to_vector()[0]
         if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
@@ -217,13 +220,14 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 
-def check_controller(spec: str, variant: str, formulation: str) -> str:
+def check_controller(spec: str, variant: str, formulation: str, delta_rates: str = "") -> str:
     """The controller spec as the node gets it (a file path made absolute), after a dry run of a
     controller of the user's in this process (controller.dry_run): ControllerError in one line."""
     where, sep, name = spec.rpartition(":")
     if sep and (where.endswith(".py") or "/" in where):
         spec = f"{Path(where).expanduser().resolve()}:{name}"
-    dry_run(spec, ControlSetup(reference=REFERENCE[variant], variant=variant, sixth_control=SIXTH_CONTROL[formulation]))
+    dry_run(spec, ControlSetup(reference=REFERENCE[variant], variant=variant, sixth_control=SIXTH_CONTROL[formulation],
+                               delta_rates=delta_rates))
     return spec
 
 
@@ -234,7 +238,8 @@ def main(args) -> int:
     formulation = getattr(args, "formulation", None) or "paper"
     try:  # a new or empty folder; a non-empty one is refused before any work, as a controller that fails
         check_dir(out, "-o/--output", empty=True)
-        controller = check_controller(getattr(args, "controller", None) or "mpc", args.variant, formulation)
+        controller = check_controller(getattr(args, "controller", None) or "mpc", args.variant, formulation,
+                                      getattr(args, "delta_rates", None) or "")
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
         return 2
@@ -254,9 +259,10 @@ def main(args) -> int:
                                     ("formulation", getattr(args, "formulation", None)),
                                     ("weighting", getattr(args, "weighting", None)),
                                     ("extra_starts", getattr(args, "extra_starts", None)),
-                                    ("seed", getattr(args, "seed", None))) if v is not None}
+                                    ("seed", getattr(args, "seed", None)),
+                                    ("delta_rates", getattr(args, "delta_rates", None))) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods)
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"))
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
     wall = time.perf_counter() - t0
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)
