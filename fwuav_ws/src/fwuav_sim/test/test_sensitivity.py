@@ -1,5 +1,5 @@
 """Table 2 both ways (docs/model.md §9). The published recipe on the §9 orbit reproduces the paper
-(a reproduction check: every non-zero entry within +-1.5, the hand-set zeros zero). The clean
+(a reproduction check: every non-zero entry rounds to the paper's integer, the hand-set zeros zero). The clean
 derivative: structural zeros by symmetry, and it is a derivative (it survives a change of eps and
 of the step count). The --json layout."""
 from __future__ import annotations
@@ -29,15 +29,22 @@ def published():
     return table2(load_scenario("hover_table2"), "published")
 
 
+#: The paper prints Table 2 in integers: a reproduction rounds to them. Largest |computed - paper|
+#: over the 15 non-zero entries, measured: 0.47 (f1 at dphi_0s); the margin to 0.5 is 0.03.
+PRINTED_HALF_UNIT = 0.5
+
+
 def test_published_recipe_reproduces_table2(published):
+    """Every non-zero entry rounds to the paper's integer (within PRINTED_HALF_UNIT); the 21 zeros
+    the recipe sets by hand (docs/model.md §9.1, written out in published_zeros) are the paper's
+    zeros, and three of them are large when computed: (f2, dpsi_0k) 22.9, (M1, dtheta_0k) -18.6,
+    (M1, dpsi_0k) -5.7 (docs/model.md §9.1; checked to the paper's printing unit)."""
     values, computed = published
     nonzero = PAPER_TABLE2 != 0
-    assert np.abs(values - PAPER_TABLE2)[nonzero].max() <= 1.5
+    assert np.abs(values - PAPER_TABLE2)[nonzero].max() < PRINTED_HALF_UNIT
     assert np.all(values[published_zeros()] == 0.0)
     assert np.all(published_zeros() == ~nonzero)  # the hand-set zeros are exactly the paper's zeros
-    # the hand-set zeros are not all small when computed (docs/model.md §9): f2 at dpsi_0k, M1 at dtheta_0k
-    assert computed[1, 5] == pytest.approx(23, abs=1.5) and computed[3, 4] == pytest.approx(-18.5, abs=1.5)
-    np.testing.assert_array_equal(values[nonzero], computed[nonzero])
+    np.testing.assert_allclose(computed[[1, 3, 3], [5, 4, 5]], [22.9, -18.6, -5.7], rtol=0, atol=PRINTED_HALF_UNIT)
 
 
 def test_published_recipe_needs_its_frames():
