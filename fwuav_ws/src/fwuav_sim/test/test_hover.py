@@ -15,12 +15,31 @@ from fwuav_sim.scenario import SCENARIO_DIR, load_scenario
 PUBLISHED = {"varying": ("hover_abdomen", 0.078708), "fixed": ("hover_no_abdomen", 0.088974)}
 
 
+def J_of_flight(sc, substeps: int) -> float:
+    """The hover objective of paper (24) (docs/model.md §7.2) recomputed from a scenario's own
+    kinematics and initial state, one period at ``substeps``: E = 1/2 m |x_dot|^2 - m g x_3 with
+    m the sum of the four bodies' masses, 1e4 times its trapezoid integral of |E| plus 1e3 times
+    the total variation of E (written out here, not hover.cost_J)."""
+    tr = simulate(sc.model, sc.kinematics, sc.state0, 1, substeps)
+    p = sc.model.params
+    m = p.m_B + p.m_R + p.m_L + p.m_A
+    t, x, v = tr.t[0], tr.x[0], tr.x_dot[0]
+    E = [0.5 * m * float(vk @ vk) - m * p.g * float(xk[2]) for xk, vk in zip(x, v)]
+    integral = sum(0.5 * (abs(E[k]) + abs(E[k + 1])) * (t[k + 1] - t[k]) for k in range(len(E) - 1))
+    variation = sum(abs(E[k + 1] - E[k]) for k in range(len(E) - 1))
+    return 1e4 * integral + 1e3 * variation
+
+
 @pytest.mark.parametrize("abdomen", ["varying", "fixed"])
 def test_objective_and_constraints_on_table1(abdomen):
     name, J = PUBLISHED[abdomen]
     problem = HoverProblem(abdomen=abdomen)
-    ev = Evaluation(problem, vector_from(problem, load_scenario(name)))
-    assert ev.J[0] == pytest.approx(J, rel=0.01)
+    sc = load_scenario(name)
+    ev = Evaluation(problem, vector_from(problem, sc))
+    assert ev.J[0] == pytest.approx(J_of_flight(sc, problem.substeps_per_period), rel=1e-12)
+    # the paper's 0.078708 / 0.088974, sampled finer than these 201 points (docs/hover-orbits.md: 3201
+    # give 0.078710 / 0.088975); at 201 the measured deviation is 5.7e-4 / 3.0e-4, held to 1e-3
+    assert ev.J[0] == pytest.approx(J, rel=1e-3)
     # Table 1 as published closes to 6e-7 m / 4e-5 m/s (with undulation) at 200 substeps; the 1e-5 m/s
     # floor is for the orbits this optimizer reports (test_shipped_orbits_are_periodic...)
     assert ev.residual_x_m[0] < 1e-6 and ev.residual_x_dot_mps[0] < 1e-4
@@ -35,8 +54,9 @@ def test_objective_and_constraints_on_table1(abdomen):
     ("orbit_consistent_fixed", "consistent", "fixed", None),
 ])
 def test_shipped_orbits_are_periodic_and_record_their_J(name, variant, abdomen, J_max):
-    """Each shipped orbit, simulated afresh at its own substeps, closes after one period; its J is
-    the recorded one, and the paper-model orbits beat the published J."""
+    """Each shipped orbit, simulated afresh at its own substeps, closes after one period; its J,
+    recomputed from its kinematics and initial state (J_of_flight), is the optimizer's and the
+    recorded one, and the paper-model orbits beat the published J."""
     import yaml
 
     from fwuav_sim.scenario import resolve
@@ -49,9 +69,11 @@ def test_shipped_orbits_are_periodic_and_record_their_J(name, variant, abdomen, 
     assert np.linalg.norm(tr.x_dot[0, -1] - tr.x_dot[0, 0]) < 1e-5
     problem = HoverProblem(variant=variant, abdomen=abdomen)
     ev = Evaluation(problem, vector_from(problem, sc))
-    assert ev.J[0] == pytest.approx(record["J"], rel=1e-9)
+    J = J_of_flight(sc, problem.substeps_per_period)
+    assert ev.J[0] == pytest.approx(J, rel=1e-12)
+    assert record["J"] == pytest.approx(J, rel=1e-9)  # the file says what the orbit does
     if J_max is not None:
-        assert ev.J[0] <= J_max
+        assert J <= J_max
 
 
 SHIPPED_ORBITS = sorted(p.stem for p in SCENARIO_DIR.glob("orbit_*.yaml"))
@@ -76,9 +98,11 @@ def test_every_shipped_orbit_passes_the_refinement_check(name):
     assert r.passed, r.describe()
     assert float(sc.kinematics.right.phi_K) <= PHI_K_MAX
     record = yaml.safe_load(resolve(name).read_text())["orbit"]
+    J = [J_of_flight(sc, n) for n in r.substeps]
+    np.testing.assert_allclose(r.J, J, rtol=1e-12)
     if "refinement" in record:
         assert record["refinement"]["passed"]
-        np.testing.assert_allclose(record["refinement"]["J"], r.J, rtol=1e-9)
+        np.testing.assert_allclose(record["refinement"]["J"], J, rtol=1e-9)
 
 
 def test_the_refinement_check_refuses_an_unresolved_flight():
