@@ -133,13 +133,15 @@ def test_table1_orbits_close_after_one_period(orbit, request, paper_model):
 
 
 def test_consistent_variant_drifts_from_the_paper_orbit(hover_abdomen):
-    """docs/model.md §4: on the Table 1 orbit the consistent model drifts ~4 mm in 3 periods, the paper
-    model ~0.06 mm."""
+    """docs/model.md §4.2: on the Table 1 orbit the consistent model drifts 4.47 mm in 3 periods, and
+    that drift is the model's, not the integrator's: the same at 100 and 400 substeps (measured
+    within 0.06 %, held to 0.5 %). The paper model's drift is the integrator's error only (0.058 mm
+    at 100 substeps, 0.014 mm at 400): below 2 % of the consistent model's at both."""
     sc = hover_abdomen
-    drift = {v: np.linalg.norm(simulate(make_model(v), sc.kinematics, sc.state0, 3, 100).x[0, -1])
-             for v in ("paper", "consistent")}
-    assert 2e-5 < drift["paper"] < 2e-4
-    assert 2e-3 < drift["consistent"] < 8e-3
+    drift = {(v, n): np.linalg.norm(simulate(make_model(v), sc.kinematics, sc.state0, 3, n).x[0, -1])
+             for v in ("paper", "consistent") for n in (100, 400)}
+    assert drift["consistent", 100] == pytest.approx(drift["consistent", 400], rel=5e-3)
+    assert max(drift["paper", 100], drift["paper", 400]) < 0.02 * drift["consistent", 400]
 
 
 def test_rotation_preserved_over_ten_periods(paper_model, hover_abdomen):
