@@ -25,6 +25,23 @@ def demo(out: Path, env, *args: str) -> subprocess.CompletedProcess:
                           text=True, timeout=600)
 
 
+def boundary_errors(msg, variant: str) -> tuple[float, np.ndarray]:
+    """The weighted error ||W_x o (X - X_d)|| (docs/model.md §8: 15 on x, 1.5 on each entry of R, 5 on
+    x_dot, 1 on Omega) and the attitude error log(R_d^T R) (scipy) of a recorded boundary body state
+    against X_d at a period boundary: the reference orbit's initial state (the orbit is periodic)."""
+    from scipy.spatial.transform import Rotation
+
+    from fwuav_mpc.control.problem import REFERENCE
+    from fwuav_sim.scenario import load_scenario
+
+    d = load_scenario(REFERENCE[variant]).state0
+    vec = lambda v: np.array([v.x, v.y, v.z])  # noqa: E731
+    R = np.array(msg.attitude).reshape(3, 3).T  # column-major in the message
+    dx, dv, dw = vec(msg.position) - d.x[0], vec(msg.velocity) - d.x_dot[0], vec(msg.angular_velocity) - d.Omega[0]
+    weighted = np.sqrt(15.0 ** 2 * dx @ dx + 1.5 ** 2 * np.sum((R - d.R[0]) ** 2) + 5.0 ** 2 * dv @ dv + dw @ dw)
+    return float(weighted), Rotation.from_matrix(d.R[0].T @ R).as_rotvec()
+
+
 @pytest.mark.parametrize("variant, error0", [("paper", 0.107), ("consistent", None)])
 def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0):
     out = tmp_path / "run"
@@ -38,16 +55,23 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     summary = _strict((out / "summary.json").read_text())
     b = summary["boundaries"]
     assert [x["period"] for x in b] == [0, 1]
-    # The MPC node's tracking error of every sample (Foxglove's error plots) is the demo's error,
-    # computed independently from the recorded body states, at every period boundary.
+    # At every period boundary, the summary's error and the MPC node's TrackingError message are
+    # the error of the recorded body state against the reference orbit's initial state, computed
+    # here from their parts (boundary_errors): every boundary must be recorded.
     from fwuav_sim.bag import decoded
     from fwuav_sim.topics import topic
 
     err = {(m.period_index, m.substep_index): m for _, m in decoded(out / "bag", {topic("tracking_error")})}
+    body = {(m.period_index, m.substep_index): m for _, m in decoded(out / "bag", {topic("body_state")})}
     assert len(err) >= 100  # one per sample the MPC node received
     for x in b:
-        if x["error_controlled"] is not None and (x["period"], 0) in err:
-            assert abs(err[(x["period"], 0)].weighted_error - x["error_controlled"]) < 1e-9
+        p = x["period"]
+        assert (p, 0) in body and (p, 0) in err, f"boundary {p} not recorded"
+        weighted, attitude = boundary_errors(body[p, 0], variant)
+        assert x["error_controlled"] == pytest.approx(weighted, rel=1e-12, abs=0)
+        assert err[p, 0].weighted_error == pytest.approx(weighted, rel=1e-12, abs=0)
+        a = err[p, 0].attitude_error
+        np.testing.assert_allclose([a.x, a.y, a.z], attitude, rtol=0, atol=1e-12)
     if error0 is not None:
         assert abs(b[0]["error_controlled"] - error0) < 5e-4
     assert b[1]["error_controlled"] < b[0]["error_controlled"] and b[1]["error_controlled"] < b[1]["error_uncontrolled"]
