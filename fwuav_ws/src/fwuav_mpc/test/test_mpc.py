@@ -126,7 +126,17 @@ def test_solve_from_a_small_perturbation_lowers_the_cost_and_the_error(problem, 
     assert weighted_error(problem, controlled.state, T)[0] < weighted_error(problem, free.state, T)[0]
 
 
-def test_wall_clock_cap_still_answers_and_flags_itself(problem):
+def test_wall_clock_cap_still_answers_and_flags_itself(problem, monkeypatch):
+    """The solver's clock advances 1 s at each reading, so the 0.05 s cap binds at its first check
+    whatever the machine's speed or load; the solve still answers, and says so."""
+    import itertools
+    import types
+
+    from fwuav_mpc.control import solver
+
+    ticks = itertools.count()
+    monkeypatch.setattr(solver, "time", types.SimpleNamespace(perf_counter=lambda: float(next(ticks)),
+                                                              process_time=solver.time.process_time))
     s0 = load_scenario("paper_initial").state0
     r = MpcSolver(problem, SolverOptions(time_budget_s=0.05)).solve(s0, 0.0)
     assert not r.success and r.wall_cap_bound and "WALL-CLOCK CAP" in r.message
