@@ -201,7 +201,8 @@ def test_lockstep_applies_each_periods_command(tmp_path, ros_env):
 
 
 def test_malformed_commands_are_refused_and_timeout_holds(tmp_path, ros_env):
-    ctl = Proc.helper("bad_controller", HELPERS / "stand_in_controller.py", ["bad", "1"], ros_env, tmp_path)
+    ctl = Proc.helper("bad_controller", HELPERS / "stand_in_controller.py", ["bad", "1", str(tmp_path / "bad_sim")],
+                      ros_env, tmp_path)
     ctl.wait_for("ready")
     sim = Proc.node("bad_sim", "fwuav_sim.ros.sim_node", {"periods": 1, "wait_for_controller_s": 20.0,
                                                        "command_timeout_s": 8.0, "on_timeout": "hold"},
