@@ -1,7 +1,8 @@
 """kill -9 of a recorder mid-run: at most the last chunk is lost and every reader reads the rest.
 
 A second recorder runs alongside and is closed cleanly; its bag is the reference for what was
-published and when (both log wall time)."""
+published. The victim's metadata counts the messages of its completed chunks: read just before the
+kill, that count is what must survive it."""
 from __future__ import annotations
 
 import time
@@ -15,7 +16,6 @@ from processes import Proc
 from fwuav_sim.bag import BagReader, mcap_file
 
 CHUNK_S = 0.2
-DELIVERY_MARGIN_S = 0.3  # receive-time skew between the two recorders
 
 
 def durable_count(bag: Path) -> int:
@@ -34,8 +34,7 @@ def crashed(tmp_path_factory, ros_env):
     rec_b = Proc.node("witness", "fwuav_sim.ros.record_node", {"output": str(witness), "time_source": "wall"}, ros_env, tmp)
     rec_a.wait_for("recording to")
     rec_b.wait_for("recording to")
-    # 0.2x real time (~1,200 messages/s): the two recorders and the simulator leave CPU to spare on a
-    # loaded 2-core machine, so the recorders' receive times stay within DELIVERY_MARGIN_S of each other
+    # 0.2x real time (~1,200 messages/s): chunks of ~240 messages
     sim = Proc.node("sim", "fwuav_sim.ros.sim_node", {"periods": 0, "lockstep": False, "real_time_factor": 0.2,
                                                   "wait_for_subscribers": 2}, ros_env, tmp)
     try:
@@ -43,15 +42,14 @@ def crashed(tmp_path_factory, ros_env):
         while durable_count(victim) < 3000 and time.monotonic() < end:
             time.sleep(0.02)
         assert durable_count(victim) >= 3000, rec_a.output() + sim.output()
-        time.sleep(0.13)  # somewhere inside a chunk
+        time.sleep(0.13)  # somewhere inside a chunk (where the kill lands; the checks hold anywhere)
+        durable = durable_count(victim)  # chunks written before the kill: these must all survive it
         rec_a.kill()
-        t_kill_ns = time.time_ns()
-        time.sleep(0.5)
     finally:
         sim.interrupt()
         rec_b.interrupt()
         rec_a.kill()
-    return {"victim": victim, "witness": witness, "t_kill_ns": t_kill_ns}
+    return {"victim": victim, "witness": witness, "durable": durable}
 
 
 def _ours(bag: Path) -> list:
@@ -79,9 +77,9 @@ def test_at_most_the_last_chunk_is_lost(crashed):
     body_v = [d for t, _, d in victim if t == "/fwuav/body_state"]
     body_w = [d for t, _, d in witness if t == "/fwuav/body_state"]
     assert body_w[:len(body_v)] == body_v  # the victim kept a prefix of the stream, unchanged
-    cutoff = crashed["t_kill_ns"] - int((CHUNK_S + DELIVERY_MARGIN_S) * 1e9)
-    before = [d for t, log, d in witness if t == "/fwuav/body_state" and log < cutoff]
-    assert len(body_v) >= len(before) > 0
+    # every message of the chunks completed before the kill is read back: only the open chunk is lost
+    assert len(victim) >= crashed["durable"] >= 3000
+    assert len(witness) > len(victim)  # the stream went on after the kill
 
 
 def test_sigterm_closes_the_bag_with_its_summary(tmp_path, ros_env):
