@@ -163,6 +163,26 @@ def test_batch_shares_joint_motion_and_equals_single_runs(hover_abdomen, hover_n
             np.testing.assert_array_equal(getattr(batch, name)[b], getattr(one, name)[0])
 
 
+@pytest.mark.parametrize("kernels", ["serial", "parallel"])
+def test_serial_and_parallel_kernels_give_the_same_bits(kernels, hover_abdomen, paper_model, rng, monkeypatch):
+    """rollout picks the threaded kernels for batches of at least as many trajectories as threads
+    and the one-thread kernels otherwise (and for every trajectory of a one-thread process): either
+    pair of kernels alone flies a batch to the same bits, so a flight never depends on the thread
+    count, the batch size or what else is in the batch (a campaign row, an MPC solve)."""
+    kin, s0 = _batch([hover_abdomen] * 4)
+    knots = np.zeros((4, 6, 11))
+    knots[:, :, 1:-1] = 0.005 * rng.standard_normal((4, 6, 9))
+    delta = DeltaSchedule(knots, 0.0, np.asarray(kin.T) / 10)
+    chosen = simulate(paper_model, kin, s0, 2, 50, delta=delta)
+    other = {"serial": "parallel", "parallel": "serial"}[kernels]
+    for name in ("joint_table", "rollout"):
+        monkeypatch.setattr(fast, f"{name}_{other}", getattr(fast, f"{name}_{kernels}"))
+    forced = simulate(paper_model, kin, s0, 2, 50, delta=delta)
+    assert np.all(chosen.n_valid == 101)
+    for name in BodyState._fields:
+        np.testing.assert_array_equal(getattr(forced, name), getattr(chosen, name))
+
+
 def test_numba_and_numpy_stop_at_the_same_step(hover_abdomen, paper_model):
     sc = hover_abdomen
     env = Envelope(max_rate=3.0)
