@@ -46,20 +46,13 @@ def comparable(path: Path) -> dict:
     return out
 
 
-def fly_run_in_a_fresh_process(campaign_json: Path, run_id: int, tmp: Path) -> dict:
-    """fly_run((config, run_id)) in a new Python process, as a worker runs it, returned as a table row.
-    (Not in this pytest process: after the whole suite ran in it, a row computed here once differed
-    from the workers' in the last digit; a fresh process is what the property is about: a row is a
-    pure function of (config, run id).)"""
-    import pyarrow.parquet as pq
+def fly_run_here(campaign_json: Path, run_id: int) -> dict:
+    """fly_run((config, run_id)) in this pytest process, after whatever the suite ran in it before:
+    a row is a pure function of (config, run id), whichever process computes it."""
+    from fwuav_mpc.studies.campaign import CampaignConfig, fly_run
 
-    out = tmp / f"row-{run_id}.parquet"
-    code = ("import json\nimport pyarrow as pa\nimport pyarrow.parquet as pq\n"
-            "from fwuav_mpc.studies.campaign import CampaignConfig, fly_run, schema\n"
-            f"cfg = CampaignConfig.from_json(json.loads(open({str(campaign_json)!r}).read())['config'])\n"
-            f"pq.write_table(pa.Table.from_pylist([fly_run((cfg, {run_id}))], schema=schema(cfg)), {str(out)!r})\n")
-    subprocess.run([sys.executable, "-c", code], check=True, timeout=300)
-    return pq.read_table(out).to_pylist()[0]
+    cfg = CampaignConfig.from_json(json.loads(campaign_json.read_text())["config"])
+    return fly_run((cfg, run_id))
 
 
 def strict_load(path: Path):
@@ -120,13 +113,13 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
     run = campaign([*OPEN, "--workers", "1"], out)
     assert run.returncode == 0, run.stdout + run.stderr
     assert comparable(out / "runs.parquet") == comparable(reference / "runs.parquet")
-    # the worker's row 5 is what a fresh process computes for (config, 5)
+    # the worker's row 5 is what this process computes for (config, 5), bit for bit
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     cfg = CampaignConfig.from_json(json.loads((out / "campaign.json").read_text())["config"])
     here = tmp_path / "here.parquet"
-    row = fly_run_in_a_fresh_process(out / "campaign.json", 5, tmp_path)
+    row = fly_run_here(out / "campaign.json", 5)
     pq.write_table(pa.Table.from_pylist([row], schema=schema(cfg)), here)
     got = comparable(here)
     want = {k: v[5:6] for k, v in comparable(reference / "runs.parquet").items()}
@@ -173,12 +166,13 @@ def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
 def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
     out = tmp_path / "killed"
     log = tmp_path / "killed.log"
-    # one worker: the 10 runs after the second part take ~2 s, the window in which the kill must land
+    # one worker; the kill follows the second part's file within one 5 ms poll, while the 10 runs
+    # left take ~2 s (AMD EPYC, 2 cores): mid-way unless a run takes under 0.5 ms
     proc = start_in_own_group([FWUAV, "campaign", *OPEN, "--workers", "1", "-o", str(out)], log)
     try:
         end = time.monotonic() + 240
         while time.monotonic() < end and proc.poll() is None and len(list((out / "parts").glob("run-*.parquet"))) < 2:
-            time.sleep(0.02)
+            time.sleep(0.005)
         os.killpg(proc.pid, signal.SIGKILL)  # the campaign and its local cluster, no clean-up
         proc.wait()
     finally:
@@ -257,7 +251,7 @@ def test_a_directory_of_another_campaign_is_refused(reference):
 def test_short_mpc_campaign(tmp_path):
     """Two runs, one period, one Gauss-Newton iteration per descent (the solve's 1 + 2 extra starts, less
     any start already descended from): the iteration limit binds (not the wall clock), Delta stays in
-    the box, and the worker's row is what a fresh process computes."""
+    the box, and the worker's row is what this process computes, bit for bit."""
     import pyarrow.parquet as pq
 
     out = tmp_path / "mpc"
@@ -269,7 +263,7 @@ def test_short_mpc_campaign(tmp_path):
         assert 1 <= r["solver_iterations"] <= 3 and r["solver_unsuccessful"] == 0
         assert math.isfinite(r["solve_time_median_s"]) and r["solve_time_max_s"] >= r["solve_time_median_s"]
         assert -0.2 <= r["delta_min_rad"] < 0 < r["delta_max_rad"] <= 0.2
-        here = fly_run_in_a_fresh_process(out / "campaign.json", r["run_id"], tmp_path)
+        here = fly_run_here(out / "campaign.json", r["run_id"])
         assert exact(here) == exact(r)
 
 

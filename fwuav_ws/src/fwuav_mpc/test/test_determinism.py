@@ -1,6 +1,6 @@
 """Issue #11: the closed loop's result does not depend on how busy the machine is. The same two
 periods (Session + solver, the work budget only) flown on an idle machine and with two busy-loop
-processes competing for the 2 cores give the same Delta and the same weighted errors."""
+processes competing for the 2 cores give the same Delta and the same weighted errors, bit for bit."""
 from __future__ import annotations
 
 import subprocess
@@ -51,6 +51,32 @@ def test_same_delta_and_errors_idle_and_loaded(busy):
         p.send_signal(18)  # SIGCONT
     d_load, e_load = fly(problem)
     assert all(p.poll() is None for p in busy)  # the load ran through the second flight
-    np.testing.assert_allclose(d_load, d_idle, rtol=0, atol=1e-9)
-    np.testing.assert_allclose(e_load, e_idle, rtol=0, atol=1e-9)
+    np.testing.assert_array_equal(d_load, d_idle)  # bit for bit: load changes only how long it takes
+    np.testing.assert_array_equal(e_load, e_idle)
     assert np.abs(d_idle).max() > 0.0 and e_idle[-1] < e_idle[0]  # it did control the flight
+
+
+SOLVE_IN_A_PROCESS = """
+import sys
+from fwuav_mpc.control.solver import MpcSolver, SolverOptions
+from fwuav_mpc.control.problem import problem_from
+from fwuav_sim.scenario import load_scenario
+r = MpcSolver(problem_from(load_scenario("hover_abdomen")), SolverOptions(max_iterations=4, max_jacobians=1)).solve(
+    load_scenario("paper_initial").state0, 0.0)
+print(repr([float(v) for v in r.z] + [float(r.cost)]))
+"""
+
+
+def test_same_solve_with_one_and_two_blas_threads():
+    """A campaign's Dask workers run with one BLAS thread (distributed sets OPENBLAS_NUM_THREADS=1
+    in the processes it starts), the process that resumes or checks a campaign with as many as it
+    likes: the same solve (the Cholesky steps of box_qp, the normal equations) gives the same bits
+    with 1 and with 2 BLAS threads."""
+    import os
+
+    out = {}
+    for n in ("1", "2"):
+        env = {**os.environ, "OPENBLAS_NUM_THREADS": n, "OMP_NUM_THREADS": n}
+        out[n] = subprocess.run([sys.executable, "-c", SOLVE_IN_A_PROCESS], env=env, capture_output=True, text=True,
+                                timeout=300, check=True).stdout
+    assert out["1"] == out["2"] and out["1"].startswith("[")
