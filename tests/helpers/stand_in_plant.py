@@ -1,7 +1,8 @@
 """A stand-in simulator that does not fly the commands: publishes the boundary of period 0 (the
 hover orbit's initial state), waits for the MPC's commands for periods 0 and 1 (an MPC one period
 ahead sends both), then publishes the boundary of period 1 as the same initial state, which is not
-where period 0's command takes the body. Prints "commanded P" per command and "boundary 1 sent".
+where period 0's command takes the body, and stays until the MPC node's tracking error of that
+boundary arrives (the node has it). Prints "commanded P" per command and "boundary 1 sent".
 
 usage: stand_in_plant.py
 """
@@ -46,7 +47,11 @@ def main() -> int:
     q = ros_io.QOS["command"]  # its reliability and durability, but every command kept, not the last only
     node.create_subscription(c_type, c_topic, on_command,
                              QoSProfile(depth=10, reliability=q.reliability, durability=q.durability))
-    deadline = time.monotonic() + 120
+    errors: set[tuple[int, int]] = set()  # (period, substep) of each tracking error the MPC node published
+    e_topic, e_type = ros_io.TOPICS["tracking_error"]
+    node.create_subscription(e_type, e_topic, lambda msg: errors.add((msg.period_index, msg.substep_index)),
+                             ros_io.QOS["tracking_error"])
+    deadline = time.monotonic() + 120  # a safety net: every wait below is for a message
     while time.monotonic() < deadline and pub.get_subscription_count() < 1:
         rclpy.spin_once(node, timeout_sec=0.05)
     pub.publish(boundary(0, 0.0, orbit.state0, S))
@@ -54,8 +59,7 @@ def main() -> int:
         rclpy.spin_once(node, timeout_sec=0.05)
     pub.publish(boundary(1, T, orbit.state0, S))
     print("boundary 1 sent", flush=True)
-    end = time.monotonic() + 2.0
-    while time.monotonic() < end:
+    while time.monotonic() < deadline and (1, 0) not in errors:  # the MPC node has boundary 1
         rclpy.spin_once(node, timeout_sec=0.05)
     node.destroy_node()
     rclpy.shutdown()
