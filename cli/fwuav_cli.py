@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -50,6 +51,29 @@ def cmd_shell(args: argparse.Namespace) -> int:
     return 0  # not reached
 
 
+def cmd_exec(args: argparse.Namespace) -> int:
+    """Replace this process by ``CMD ARGS...`` in the project's environment (the venv or the sourced
+    ROS 2 first on PATH, the workspace sourced, DDS on this host): the non-interactive form of
+    ``shell``, for scripts and batch systems (a Dask scheduler or worker on a cluster node)."""
+    command = list(args.command)
+    if command[:1] == ["--"]:
+        command = command[1:]
+    if not command:
+        print("fwuav exec: no command given; usage: ./fwuav exec -- CMD [ARGS...]", file=sys.stderr)
+        return 2
+    os.environ["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{os.environ.get('PATH', '')}"
+    try:
+        os.execvp(command[0], command)
+    except FileNotFoundError:
+        print(f"fwuav exec: {command[0]}: command not found (PATH starts with {Path(sys.executable).parent})",
+              file=sys.stderr)
+        return 127
+    except PermissionError:
+        print(f"fwuav exec: {command[0]}: not executable", file=sys.stderr)
+        return 126
+    return 0  # not reached
+
+
 #: The commands that live in the packages, one verb module each (``add_arguments``, ``main``).
 VERBS = (
     "fwuav_mpc.verb.demo", "fwuav_mpc.verb.mpc", "fwuav_sim.verb.hover", "fwuav_sim.verb.sensitivity",
@@ -81,12 +105,48 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("shell", help="an interactive shell with the workspace sourced")
     p.set_defaults(func=cmd_shell)
 
+    p = sub.add_parser("exec", help="run CMD ARGS... in the project's environment (scripts, batch jobs)",
+                       description="Runs CMD with the venv (or the sourced ROS 2) first on PATH and the workspace "
+                                   "sourced, as inside ./fwuav shell, without a shell: e.g. "
+                                   "./fwuav exec -- dask worker tcp://HOST:8786")
+    p.add_argument("command", nargs=argparse.REMAINDER, metavar="-- CMD [ARGS...]")
+    p.set_defaults(func=cmd_exec)
+
     for name in VERBS:
         verb = importlib.import_module(name)
         p = sub.add_parser(verb.NAME, help=verb.HELP, description=getattr(verb, "DESCRIPTION", None))
         verb.add_arguments(p)
         p.set_defaults(func=verb.main)
+    parser.set_defaults(verb_parsers=sub.choices)
     return parser
+
+
+#: Exit status after SIGINT (Ctrl-C) and SIGTERM: 128 + the signal number, as a shell reports it.
+INTERRUPTED = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+def run_verb(args: argparse.Namespace) -> int:
+    """``args.func(args)`` with SIGTERM taking Ctrl-C's path (whatever SIGINT handler is in place
+    then: Python's KeyboardInterrupt, the engine's deferral, a node's stop flag), and an interrupt
+    that reaches this level ended in one line and 130 (143 after SIGTERM), without a traceback."""
+    got: list[int] = []
+
+    def on_term(signum, frame):
+        got.append(signum)
+        handler = signal.getsignal(signal.SIGINT)
+        if callable(handler):
+            handler(signal.SIGINT, frame)
+        else:
+            raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, on_term)
+    try:
+        rc = int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        sig = signal.SIGTERM if got else signal.SIGINT
+        print(f"\nfwuav {args.command}: interrupted ({sig.name})", file=sys.stderr, flush=True)
+        return INTERRUPTED[sig]
+    return INTERRUPTED[signal.SIGTERM] if got and rc == INTERRUPTED[signal.SIGINT] else rc
 
 
 def main(argv: list[str]) -> int:
@@ -96,14 +156,14 @@ def main(argv: list[str]) -> int:
     parser = build_parser()
     try:
         args, extra = parser.parse_known_args(argv)
-        if extra and getattr(args, "command", None) != "test":
-            parser.error("unrecognized arguments: " + " ".join(extra))
+        if extra and getattr(args, "command", None) != "test":  # the verb's own usage, not the top level's
+            args.verb_parsers[args.command].error("unrecognized arguments: " + " ".join(extra))
         args.pytest_args = extra
     except SystemExit as exc:  # argparse: 0 after --help, 2 on a usage error
         return HELP_PRINTED if (parse_only and exc.code == 0) else int(exc.code or 0)
     if parse_only:
         return 0
-    return int(args.func(args) or 0)
+    return run_verb(args)
 
 
 if __name__ == "__main__":
