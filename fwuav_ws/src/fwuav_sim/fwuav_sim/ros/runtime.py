@@ -29,6 +29,15 @@ class StopFlag:
     def _handle(self, signum, frame) -> None:
         self.requested = True
         self.signal_name = signal.Signals(signum).name
+        _STOP_SIGNALS.append(signum)
+
+
+_STOP_SIGNALS: list[int] = []  #: every SIGINT/SIGTERM a StopFlag of this process received
+
+
+def stop_signal() -> int | None:
+    """The first signal that asked a node of this process to stop (signal.SIGINT/SIGTERM), or None."""
+    return _STOP_SIGNALS[0] if _STOP_SIGNALS else None
 
 
 _PARAMS_FILES: list[str] = []  #: the --params-file arguments given to init()

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from types import ModuleType
 from typing import Callable
 
@@ -89,11 +90,23 @@ def add_ros_arguments(parser: argparse.ArgumentParser) -> None:
                         help="everything after this goes to the node as ROS arguments (e.g. -p name:=value)")
 
 
-def run_node(node_main: Callable[[list[str]], int], name: str, args: argparse.Namespace, params: dict) -> int:
-    """Run a node's ``main(argv)`` in this process with ``params`` (None: the node's default)."""
+def run_node(node_main: Callable[[list[str]], int], name: str, args: argparse.Namespace, params: dict,
+             kept: str = "") -> int:
+    """Run a node's ``main(argv)`` in this process with ``params`` (None: the node's default). A node
+    that finished cleanly on SIGINT/SIGTERM (its exit status 0, as ``ros2 run`` expects) makes the
+    verb end with one line (naming ``kept``, what it leaves behind) and 130/143, as any interrupted verb."""
+    import signal
+
     from fwuav_sim.ros.launch import ros_argv
+    from fwuav_sim.ros.runtime import stop_signal
 
     extra = list(args.ros_args)
     if extra and extra[0] == "--ros-args":
         extra = extra[1:]
-    return int(node_main([name, *ros_argv(params, args.params_file), *extra]) or 0)
+    rc = int(node_main([name, *ros_argv(params, args.params_file), *extra]) or 0)
+    sig = stop_signal()
+    if rc == 0 and sig is not None:
+        print(f"fwuav {args.command if hasattr(args, 'command') else name}: stopped by "
+              f"{signal.Signals(sig).name}{'; ' + kept if kept else ''}", file=sys.stderr, flush=True)
+        return 128 + int(sig)
+    return rc

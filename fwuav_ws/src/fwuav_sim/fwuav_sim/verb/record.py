@@ -19,4 +19,5 @@ def main(args: argparse.Namespace) -> int:
     from fwuav_sim.ros import record_node
 
     return run_node(record_node.main, "record_node", args, {
-        "output": args.output, "time_source": "wall" if args.wall_time else None})
+        "output": args.output, "time_source": "wall" if args.wall_time else None},
+        kept=f"the bag {args.output} is closed and readable")
