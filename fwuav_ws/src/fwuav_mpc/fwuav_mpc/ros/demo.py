@@ -21,7 +21,7 @@ import yaml
 
 from fwuav_sim.bag import decoded
 from fwuav_sim.benchmark import load_average
-from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain
+from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain, stop_all
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
@@ -96,8 +96,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
             time.sleep(0.25)
         sim_rc = sim.popen.wait()
     finally:
-        for p in reversed(procs):
-            p.stop()
+        stop_all(procs)
     mpc_lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
     for ln in mpc_lines[shown:]:
         print(f"  {ln}")
@@ -217,12 +216,19 @@ def main(args) -> int:
     periods = int(args.periods)
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
     out = Path(args.output or Path.cwd() / "runs" / stamp)
-    try:  # a new or empty folder; a non-empty one is refused before any work
-        check_dir(out, "-o/--output", empty=True)
+    try:  # a new or empty folder; a non-empty one is refused before any work (docs/commands.md, outputs)
+        check_demo_folder(out, bool(getattr(args, "force", False)))
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
+    try:
+        return _run(args, out, periods)
+    except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
+        return interrupted(out, periods)
+
+
+def _run(args, out: Path, periods: int) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     mode = f"simulator free-running at {rtf:g}x real time, MPC one period ahead" if rtf > 0 else "MPC in lock-step"
@@ -273,6 +279,48 @@ def main(args) -> int:
     if not ok:
         print(f"fwuav demo: NOT STABILISED: {'; '.join(why)}", file=sys.stderr)
     return 0 if ok else 1
+
+
+#: What ./fwuav demo writes into its folder (``--force`` removes these and nothing else).
+DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", "summary.json", "uncontrolled.npz", "fig4_mpc.png", "fig4_mpc.svg",
+                "error.png", "error.svg", LAYOUT_FILE)
+
+
+def check_demo_folder(out: Path, force: bool) -> None:
+    """-o: a new or empty folder; with ``force`` also a folder of an earlier demo (its outputs are
+    removed first, nothing else is touched). OutputError in one line otherwise."""
+    import shutil
+
+    if out.is_dir() and any(out.iterdir()):
+        names = {p.name for p in out.iterdir()}
+        marker = out / "summary.json"
+        what = "an earlier demo" if "scenario.yaml" in names else "other files"
+        if marker.is_file() and '"outcome": "interrupted"' in marker.read_text():
+            what = "an interrupted demo"
+        if not force or what == "other files":
+            fix = f", or --force to replace {what} it holds" if what != "other files" else \
+                " (--force replaces only a demo's own outputs, and this folder holds other files)"
+            raise OutputError(f"-o/--output {out}: exists and is not empty; give a new or empty folder{fix}")
+        check_dir(out, "-o/--output")
+        for name in sorted(names & set(DEMO_OUTPUTS)):
+            path = out / name
+            shutil.rmtree(path) if path.is_dir() and not path.is_symlink() else path.unlink()
+    check_dir(out, "-o/--output", empty=not force)
+
+
+def interrupted(out: Path, periods: int) -> int:
+    """Ctrl-C/SIGTERM during the demo: say in one line what is kept, and mark the folder as an
+    interrupted demo (summary.json), so that a later ``-o`` on it says what it holds."""
+    mpc_log = out / "logs" / "mpc.log"
+    answered = sum(ln.startswith("period ") for ln in mpc_log.read_text().splitlines()) if mpc_log.is_file() else 0
+    bag = out / "bag"
+    (out / "summary.json").write_text(json.dumps({
+        "periods": periods, "outcome": "interrupted", "periods_answered": answered,
+        "bag": str(bag) if bag.is_dir() else None}, indent=1))
+    kept = f"the bag {bag} (readable, the flight so far)" if bag.is_dir() else "no bag (the recorder had not started)"
+    print(f"\nfwuav demo: interrupted after {answered} of {periods} periods answered; kept {kept} and the logs; "
+          f"rerun with a new -o, or with -o {out} --force to replace it", file=sys.stderr, flush=True)
+    return 130
 
 
 def print_summary(s: dict) -> None:

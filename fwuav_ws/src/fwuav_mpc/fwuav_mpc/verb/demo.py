@@ -62,7 +62,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="0 (default): lock-step; R in (0, 10]: the simulator runs free at R x real time after the "
                              "first period's command and the MPC solves one period ahead (docs/model.md §8.3); the "
                              "summary names every period whose command came too late")
-    parser.add_argument("-o", "--output", help="output directory, must not exist (default runs/<UTC timestamp>)")
+    parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
+    parser.add_argument("--force", action="store_true",
+                        help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")
 
 
 def main(args: argparse.Namespace) -> int:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import yaml
 
-from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain
+from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain, stop_all
 from fwuav_sim.topics import topic
 
 DONE = re.compile(r"done: (\d+) periods, .* in ([0-9.]+) s wall")
@@ -37,11 +37,15 @@ def run_recorded(periods: int, tmp: Path, name: str = "bag") -> dict:
     expected counts, and the bag's path."""
     env = _env()
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(tmp / name)}, env, tmp / f"{name}-rec.log")
-    rec.wait_for("recording to")
-    sim = NodeProcess("fwuav_sim.ros.sim_node", {"periods": periods, "wait_for_subscribers": 1}, env,
-                      tmp / f"{name}-sim.log")
-    rc = sim.popen.wait()
-    rec.stop()
+    procs = [rec]
+    try:  # Ctrl-C or SIGTERM (to this process only) stops the nodes too
+        rec.wait_for("recording to")
+        procs.append(NodeProcess("fwuav_sim.ros.sim_node", {"periods": periods, "wait_for_subscribers": 1}, env,
+                                 tmp / f"{name}-sim.log"))
+        sim = procs[-1]
+        rc = sim.popen.wait()
+    finally:
+        stop_all(procs)
     text = sim.text()
     m = DONE.search(text)
     if rc != 0 or not m:
@@ -57,18 +61,21 @@ def recorder_memory(source_bag: Path, loops: int, tmp: Path, rate: float = 1.0) 
     recorder's resident memory; returns [(messages recorded so far, MiB)], sent and recorded counts."""
     env = _env()
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(tmp / "long")}, env, tmp / "long-rec.log")
-    rec.wait_for("recording to")
-    rep = NodeProcess("fwuav_sim.ros.replay_node", {"bag": str(source_bag), "loop": loops, "rate": rate,
-                                                "wait_for_subscribers": 1}, env, tmp / "long-rep.log")
-    samples = []
-    while rep.running():
+    procs = [rec]
+    try:
+        rec.wait_for("recording to")
+        rep = NodeProcess("fwuav_sim.ros.replay_node", {"bag": str(source_bag), "loop": loops, "rate": rate,
+                                                    "wait_for_subscribers": 1}, env, tmp / "long-rep.log")
+        procs.append(rep)
+        samples = []
+        while rep.running():
+            time.sleep(1.0)
+            meta = tmp / "long" / "metadata.yaml"
+            n = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]["message_count"] if meta.exists() else 0
+            samples.append((n, _rss_mib(rec.popen.pid)))
         time.sleep(1.0)
-        meta = tmp / "long" / "metadata.yaml"
-        n = yaml.safe_load(meta.read_text())["rosbag2_bagfile_information"]["message_count"] if meta.exists() else 0
-        samples.append((n, _rss_mib(rec.popen.pid)))
-    time.sleep(1.0)
-    rep.stop()
-    rec.stop()
+    finally:
+        stop_all(procs)
     sent = loops * sum(_recorded_counts(source_bag).values())
     return {"rss": samples, "sent": sent, "recorded": sum(_recorded_counts(tmp / "long").values())}
 

@@ -91,3 +91,16 @@ class NodeProcess:
             return self.popen.wait()
         finally:
             self._file.close()
+
+
+def stop_all(procs: list[NodeProcess]) -> None:
+    """Stop ``procs`` in reverse order of start with SIGINT and SIGTERM held off meanwhile: a second
+    Ctrl-C (a terminal's goes to the whole group, ``timeout`` sends its own) must not cut the
+    clean-up short, leaving a node running or a bag unclosed. The handlers are restored after."""
+    held = {sig: signal.signal(sig, signal.SIG_IGN) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        for p in reversed(procs):
+            p.stop()
+    finally:
+        for sig, handler in held.items():
+            signal.signal(sig, handler)
