@@ -159,6 +159,39 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         stop_group(scheduler)
 
 
+def test_a_worker_without_the_project_is_refused_in_one_line_before_any_run(tmp_path):
+    """The scheduler started with ./fwuav exec (the project's environment) passes the engine's check;
+    a worker started with the venv's dask but without it cannot import fwuav: the campaign names that
+    worker and the fix in one line, exits 2, and leaves no folder behind."""
+    sched_file = tmp_path / "scheduler.json"
+    scheduler = start_in_own_group([FWUAV, "exec", "--", "dask", "scheduler", "--host", "127.0.0.1", "--port", "0",
+                                    "--no-dashboard", "--scheduler-file", str(sched_file)], tmp_path / "scheduler.log")
+    bare = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "AMENT_PREFIX_PATH")}
+    workers = None
+    try:
+        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
+        workers = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
+                                    "--no-dashboard", "--host", "127.0.0.1"], env=bare, cwd=tmp_path,
+                                   stdout=open(tmp_path / "worker.log", "w"), stderr=subprocess.STDOUT,
+                                   start_new_session=True)
+        end = time.monotonic() + 120
+        while "Registered to" not in (tmp_path / "worker.log").read_text() and time.monotonic() < end:
+            time.sleep(0.1)
+        out = tmp_path / "refused"
+        run = campaign([*OPEN, "--scheduler", address], out)
+    finally:
+        if workers is not None:
+            stop_group(workers)
+        stop_group(scheduler)
+    assert run.returncode == 2, run.stdout + run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in run.stderr, run.stderr
+    assert f"--scheduler {address}: worker tcp://127.0.0.1:" in lines[0], lines[0]
+    assert "cannot import the project (ModuleNotFoundError: No module named 'fwuav_sim')" in lines[0], lines[0]
+    assert "./fwuav exec -- dask worker" in lines[0], lines[0]
+    assert not out.exists()
+
+
 def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
     """The address in Dask's scheduler file, once the file is there and whole (parses as JSON)."""
     end = time.monotonic() + 60

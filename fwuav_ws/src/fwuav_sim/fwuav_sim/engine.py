@@ -130,6 +130,46 @@ def result_of(future: Any) -> Any:
     return _blocking(future.result)
 
 
+#: What ``code_identity`` hashes: the Python sources of the two packages, by path inside each package.
+_PACKAGES = ("fwuav_sim", "fwuav_mpc")
+
+#: Source of the probe a scheduler or worker runs: defined in a module of its own that no process
+#: has (cloudpickle then sends it by value), so that it also runs where fwuav is not importable,
+#: and says why. It computes code_identity as below.
+_PROBE_SOURCE = '''
+def probe(packages=%r):
+    import hashlib, importlib, os
+    h, roots = hashlib.sha256(), []
+    try:
+        for name in packages:
+            root = os.path.dirname(os.path.realpath(importlib.import_module(name).__file__))
+            roots.append(root)
+            for folder, dirs, files in sorted(os.walk(root, followlinks=True)):
+                dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+                for f in sorted(files):
+                    if f.endswith(".py"):
+                        path = os.path.join(folder, f)
+                        h.update(os.path.relpath(path, os.path.dirname(root)).encode() + b"\\0")
+                        with open(path, "rb") as fh:
+                            h.update(fh.read() + b"\\0")
+    except Exception as exc:
+        return {"error": type(exc).__name__ + ": " + str(exc)}
+    return {"id": h.hexdigest()[:12], "root": os.path.dirname(roots[0])}
+''' % (_PACKAGES,)
+
+
+def _probe() -> Callable[[], dict]:
+    namespace = {"__name__": "fwuav_engine_probe"}
+    exec(_PROBE_SOURCE, namespace)  # noqa: S102 - our own source, above
+    return namespace["probe"]
+
+
+def code_identity() -> dict:
+    """{"id": a 12-hex hash of the packages' Python sources, "root": where they are} in this process
+    (or {"error": ...}): a scheduler or worker with another id runs other code than this client."""
+    return _probe()()
+
+
 class Engine:
     """``with Engine(workers=2) as eng: for done in eng.map_unordered(fn, items): ...``
 
@@ -195,6 +235,7 @@ class Engine:
             raise EngineError(f"--scheduler {self.scheduler}: cannot reach a Dask scheduler there ({exc})") from None
         try:
             self._wait_for_a_worker()
+            self.check_environment()
         except BaseException:
             self.close()
             raise
@@ -207,6 +248,25 @@ class Engine:
                 raise EngineError(f"--scheduler {self.scheduler}: no worker connected within "
                                   f"{self.connect_timeout_s:g} s (start some with `dask worker {self.scheduler}`)")
             time.sleep(POLL_S * 4)
+
+    def check_environment(self) -> None:
+        """The scheduler and every connected worker import this project's code, the same as this
+        client's (same source hash, ``code_identity``): EngineError in one line naming the first one
+        that does not and what to do, before any task is sent. Checked once, on connecting: a worker
+        that joins later is not."""
+        mine = code_identity()
+        fix = f"start it with `./fwuav exec -- dask {{what}} ...` from a checkout of this code ({mine['id']})"
+        probe = _probe()
+        places = [("scheduler", self.scheduler, _blocking(self.client.run_on_scheduler, probe))]
+        places += [("worker", addr, found) for addr, found in sorted(_blocking(self.client.run, probe).items())]
+        for what, addr, found in places:
+            where = f"--scheduler {self.scheduler}: {what} {addr}" if what == "worker" else \
+                f"--scheduler {self.scheduler}: the scheduler"
+            if found.get("error"):
+                raise EngineError(f"{where} cannot import the project ({found['error']}); " + fix.format(what=what))
+            if found["id"] != mine["id"]:
+                raise EngineError(f"{where} runs other fwuav code ({found['id']} at {found['root']}, this client "
+                                  f"{mine['id']} at {mine['root']}); " + fix.format(what=what))
 
     def close(self) -> bool:
         """Close the client and the embedded cluster; a Ctrl-C meanwhile does not stop the closing.

@@ -310,15 +310,17 @@ def read_table(path: Path):
 # -- the campaign (client side) -----------------------------------------------------------------------------
 
 def check_dir(out: Path, cfg: CampaignConfig) -> None:
-    """Refuse (CampaignError) a DIR that holds a campaign with other settings, or other files. Reads only."""
+    """Refuse (CampaignError) a DIR that holds a campaign with other settings, or other files. Reads only.
+    A campaign folder without a single finished run (every run failed, or it was interrupted at once)
+    holds nothing to keep: any settings may take it over."""
     config = out / CONFIG
-    if config.exists():
+    if config.exists() and done_ids(out):
         old = CampaignConfig.from_json(json.loads(config.read_text())["config"])
         for f in fields(CampaignConfig):
             if getattr(old, f.name) != getattr(cfg, f.name):
                 raise CampaignError(f"{out}: holds a campaign with {f.name} = {getattr(old, f.name)!r}, not "
                                     f"{getattr(cfg, f.name)!r}; use another -o DIR or the same settings")
-    elif out.exists() and any(out.iterdir()):
+    elif not config.exists() and out.exists() and any(out.iterdir()):
         raise CampaignError(f"-o {out}: exists and is not a campaign directory (no {CONFIG})")
 
 
@@ -380,6 +382,11 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
               "periods": cfg.periods, "loadavg_start": load0, "loadavg_end": _loadavg(), "cpu_count": os.cpu_count(),
               "worker_rss_mb": sorted(memory.values())}
     (out / "timing.json").write_text(json.dumps(timing, indent=2) + "\n")
+    if n == 0:  # nothing to summarise: say why, once
+        first = errors[0].splitlines()[0] if errors else "no run was flown"
+        print(f"fwuav campaign: all {len(errors)} runs failed, the table is empty; the first: {first}",
+              file=sys.stderr, flush=True)
+        return 1
     write_outputs(read_table(out), out)
     rate = f"{timing['runs_per_min']:.2f} runs/min" if timing["runs_per_min"] else "no runs flown"
     print(f"fwuav campaign: {n} runs in {out / TABLE}; this session {flown} in {wall:.0f} s ({rate}); "
