@@ -207,10 +207,13 @@ def test_malformed_commands_are_refused_and_timeout_holds(tmp_path, ros_env):
                                                        "command_timeout_s": 8.0, "on_timeout": "hold"},
                     ros_env, tmp_path)
     try:
-        assert sim.wait() == 0
+        rc = sim.wait()
     finally:
         ctl.interrupt()
     log = sim.output()
+    assert rc == 3, log  # every command was refused: it never flew one of those it waited for
+    assert "1 of 1 periods flew Delta = 0 in place of a command (periods 0)" in log, log
+    assert "no period flew a command" in log, log
     for reason in ("period_index 7: expected 0", "delta: expected 6 x 11 = 66 values, got 60",
                    "delta: every value must be finite", "delta: |Delta| = 0.9 rad exceeds delta_bound_rad 0.5 rad"):
         assert f"command refused: {reason}" in log, log

@@ -148,6 +148,20 @@ class LockStep:
         self.controller_seen = False
         self.warned_open_loop = False
         self.decided = 0  #: periods decided so far
+        self.commanded = 0  #: periods that flew their command
+        self.held: list[int] = []  #: periods flown with Delta = 0 in place of a command that was expected
+
+    def never_commanded(self) -> bool:
+        """Commands were expected (a period waited for one in vain) but not a single period flew one:
+        the run did not do what it was started for (sim_node exits 3)."""
+        return bool(self.held) and self.commanded == 0
+
+    def held_note(self) -> str:
+        """", or how many periods flew Delta = 0 in place of their command, for the node's done: line."""
+        if not self.held:
+            return ""
+        shown = ", ".join(map(str, self.held[:10])) + (", ..." if len(self.held) > 10 else "")
+        return f"; {len(self.held)} of {self.decided} periods flew Delta = 0 in place of a command (periods {shown})"
 
     def receive(self, period: int, knots: np.ndarray) -> None:
         """A command that passed ``check_command``."""
@@ -190,14 +204,19 @@ class LockStep:
             del self.commands[old]
         waited, self.decided = self.waits(), self.decided + 1
         if knots is not None:
+            self.commanded += 1
             return Verdict(True, knots)
         if not waited:  # free-running: the period starts now, with or without its command
             if self.controller_seen:
+                self.held.append(period)
                 return Verdict(True, None, "warning", f"period {period}: no command at its start (free-running): "
                                                       "flying Delta = 0")
             return Verdict(True)
         if self.controller_expected(publishers):
-            return self.timed_out(f"period {period}: no command within {self.settings.command_timeout_s:g} s")
+            verdict = self.timed_out(f"period {period}: no command within {self.settings.command_timeout_s:g} s")
+            if verdict.go:
+                self.held.append(period)
+            return verdict
         if not self.warned_open_loop:
             self.warned_open_loop = True
             return Verdict(True, None, "warning", f"no controller publishing on {self.topic}: open loop (Delta = 0)")

@@ -138,6 +138,27 @@ def test_a_missing_command_after_the_wait_holds_or_stops(on_timeout, go, level):
     assert v.message.startswith("period 7: no command within 2.5 s")
 
 
+def test_periods_held_at_delta_0_are_counted_and_a_run_without_one_command_is_not_a_success():
+    """on_timeout = hold: every period whose awaited command did not come is counted; a run in
+    which not one period flew a command (all refused, or a controller that went silent at once)
+    is 'never commanded' (sim_node exits 3), one with a single command flown is not."""
+    ls = _lockstep(on_timeout="hold", command_timeout_s=1.0)
+    for p in range(3):
+        assert ls.decide(p, publishers=1).go
+    assert ls.held == [0, 1, 2] and ls.commanded == 0 and ls.never_commanded()
+    assert ls.held_note() == "; 3 of 3 periods flew Delta = 0 in place of a command (periods 0, 1, 2)"
+    ls.receive(3, KNOTS + 0.1)
+    assert ls.decide(3, publishers=1).knots is not None
+    assert ls.commanded == 1 and not ls.never_commanded() and ls.held == [0, 1, 2]
+
+
+def test_open_loop_without_a_controller_holds_nothing():
+    ls = _lockstep()
+    for p in range(3):
+        ls.decide(p, publishers=0)
+    assert ls.held == [] and ls.held_note() == "" and not ls.never_commanded()
+
+
 def test_open_loop_is_announced_once():
     ls = _lockstep()
     first, second = ls.decide(0, publishers=0), ls.decide(1, publishers=0)

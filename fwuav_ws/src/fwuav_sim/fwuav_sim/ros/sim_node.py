@@ -183,8 +183,13 @@ class SimNode(Node):
             self.publish_joints(msgs, S)
         flown, wall = self.session.period_index - p_start, time.monotonic() - wall0
         self.get_logger().info(f"done: {flown} periods, t = {self.session.period_start_s:.6g} s, in {wall:.3f} s wall "
-                               f"({flown * self.session.T_s / max(wall, 1e-9):.2f}x real time)")
+                               f"({flown * self.session.T_s / max(wall, 1e-9):.2f}x real time)"
+                               + self.lockstep.held_note())
         self._linger(stop)
+        if self.lockstep.never_commanded():  # waited for commands and flew none: not a success
+            self.get_logger().error(f"no period flew a command: all {len(self.lockstep.held)} waited for one in vain "
+                                    f"and flew Delta = 0 (on_timeout = hold); exiting 3")
+            return 3
         return 0
 
     def _linger(self, stop, seconds: float = 0.5) -> None:
