@@ -167,4 +167,8 @@ def main(argv: list[str]) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except KeyboardInterrupt:  # before the verb ran (reading the command line): nothing was done
+        print("\nfwuav: interrupted (SIGINT) before the command started", file=sys.stderr)
+        sys.exit(INTERRUPTED[signal.SIGINT])

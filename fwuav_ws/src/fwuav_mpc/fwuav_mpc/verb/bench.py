@@ -44,7 +44,8 @@ def main(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
-    from fwuav_mpc.studies.bench import mpc_section, realtime_section
+    from fwuav_mpc.ros.realtime_bench import realtime_section
+    from fwuav_mpc.studies.bench import mpc_section
     from fwuav_sim.benchmark import model_section
     from fwuav_sim.ros.bench_node import node_section
 
