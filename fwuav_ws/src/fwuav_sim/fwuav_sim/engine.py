@@ -213,9 +213,11 @@ class Engine:
             old = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
             try:
                 # dashboard off; the scheduler's own small HTTP server (health, metrics) on a free
-                # loopback port rather than 8787, which another campaign on this host may hold
+                # loopback port rather than 8787, which another campaign on this host may hold. Logs
+                # below CRITICAL silenced: on an interrupt the scheduler may close before a worker,
+                # whose heartbeat then logs an ERROR with a traceback; the engine reports task errors.
                 self.cluster = LocalCluster(n_workers=n, processes=True, threads_per_worker=1, host="127.0.0.1",
-                                            dashboard_address=None, silence_logs=logging.ERROR,
+                                            dashboard_address=None, silence_logs=logging.CRITICAL,
                                             scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
             finally:
                 if main:

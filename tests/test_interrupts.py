@@ -1,0 +1,165 @@
+"""Ctrl-C and SIGTERM in every long-running verb, as a user or a batch system sends them.
+
+Each verb runs in its own process group (``os.killpg(pgid, SIGINT)`` is what a terminal's Ctrl-C
+does); the test waits for an event that shows the verb at work, then a random extra moment (the
+seed is in every failure message), and sends the signal. It must exit 130 (SIGINT) or 143
+(SIGTERM) with one line saying so, print no traceback, and leave no process of its group behind.
+SIGTERM goes to the verb's process only, as ``timeout`` or a batch system's kill sends it: the verb
+itself must stop its child processes then.
+"""
+from __future__ import annotations
+
+import os
+import random
+import re
+import signal
+import time
+from pathlib import Path
+
+import pytest
+from processes import Proc, start_in_own_group, stop_group
+
+ROOT = Path(__file__).resolve().parent.parent
+FWUAV = str(ROOT / "fwuav")
+SEED = int(os.environ.get("FWUAV_INTERRUPT_SEED", random.SystemRandom().randrange(1 << 30)))
+RNG = random.Random(SEED)
+
+
+def group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+        return True
+    except ProcessLookupError:
+        return False
+
+
+def interrupt(argv: list[str], ready: str, log: Path, sig: int = signal.SIGINT, whole_group: bool = True,
+              extra_s: float = 1.5, env: dict | None = None) -> tuple[int, str]:
+    """Start ``./fwuav ARGV`` in its own group, wait for ``ready`` (regex) in its output, then up to
+    ``extra_s`` more (random), send ``sig``; (exit status, output) once it and its group are gone."""
+    proc = start_in_own_group([FWUAV, *argv], log, env)
+    delay = RNG.uniform(0.0, extra_s)
+    try:
+        end = time.monotonic() + 300
+        while time.monotonic() < end and proc.poll() is None and not re.search(ready, log.read_text()):
+            time.sleep(0.05)
+        assert proc.poll() is None, f"ended before {ready!r} (seed {SEED}):\n{log.read_text()}"
+        time.sleep(delay)
+        assert proc.poll() is None, f"ended by itself within the random {delay:.2f} s (seed {SEED})"
+        (os.killpg if whole_group else os.kill)(proc.pid, sig)
+        rc = proc.wait(timeout=120)
+        end = time.monotonic() + 60  # the group's other processes (nodes, workers) finish their exit
+        while group_alive(proc.pid) and time.monotonic() < end:
+            time.sleep(0.05)
+        orphans = group_alive(proc.pid)
+    finally:
+        stop_group(proc)
+        if group_alive(proc.pid):
+            os.killpg(proc.pid, signal.SIGKILL)
+    text = log.read_text()
+    where = f"(seed {SEED}, signal {delay:.2f} s after {ready!r}):\n{text}"
+    assert not orphans, f"processes of the group outlived the verb {where}"
+    assert "Traceback" not in text, where
+    return rc, text + f"\n[{where.splitlines()[0]}]"
+
+
+@pytest.fixture(scope="module")
+def small_bag(tmp_path_factory, ros_env) -> Path:
+    """A 3-period bag recorded from the simulator (for replay)."""
+    tmp = tmp_path_factory.mktemp("bag")
+    rec = Proc.node("rec", "fwuav_sim.ros.record_node", {"output": str(tmp / "bag")}, ros_env, tmp)
+    rec.wait_for("recording to")
+    sim = Proc.node("sim", "fwuav_sim.ros.sim_node", {"periods": 3, "wait_for_subscribers": 1}, ros_env, tmp)
+    assert sim.wait() == 0, sim.output()
+    assert rec.interrupt() == 0, rec.output()
+    return tmp / "bag"
+
+
+def test_demo_ctrl_c_keeps_a_readable_bag_and_marks_the_folder(tmp_path, ros_env):
+    from mcap.reader import make_reader
+
+    from fwuav_sim.bag import mcap_file
+
+    out = tmp_path / "demo"
+    rc, text = interrupt(["demo", "--periods", "10", "-o", str(out)], r"solving, then flying", tmp_path / "demo.log",
+                         extra_s=4.0, env=ros_env)
+    assert rc == 130, text
+    assert re.search(r"fwuav demo: interrupted after \d+ of 10 periods answered; kept the bag", text), text
+    with open(mcap_file(out / "bag"), "rb") as f:
+        assert make_reader(f).get_summary() is not None  # the recorder closed it: readable
+    again = start_in_own_group([FWUAV, "demo", "-o", str(out)], tmp_path / "again.log", ros_env)
+    assert again.wait(timeout=120) == 2
+    said = (tmp_path / "again.log").read_text()
+    assert "exists and is not empty; give a new or empty folder, or --force to replace an interrupted demo it holds" \
+        in said, said
+
+
+def test_demo_sigterm_to_the_verb_alone_stops_its_nodes(tmp_path, ros_env):
+    rc, text = interrupt(["demo", "--periods", "10", "-o", str(tmp_path / "demo")], r"solving, then flying",
+                         tmp_path / "demo.log", sig=signal.SIGTERM, whole_group=False, env=ros_env)
+    assert rc == 143, text
+    assert "fwuav demo: interrupted after" in text, text
+
+
+@pytest.mark.parametrize("sig, whole_group, rc_expected", [(signal.SIGINT, True, 130), (signal.SIGTERM, False, 143)])
+def test_record_ends_with_a_closed_bag(tmp_path, ros_env, sig, whole_group, rc_expected):
+    from mcap.reader import make_reader
+
+    from fwuav_sim.bag import mcap_file
+
+    bag = tmp_path / "bag"
+    rc, text = interrupt(["record", "-o", str(bag)], r"recording to", tmp_path / "rec.log", sig=sig,
+                         whole_group=whole_group, env=ros_env)
+    assert rc == rc_expected, text
+    assert f"fwuav record: stopped by {signal.Signals(sig).name}; the bag {bag} is closed and readable" in text, text
+    with open(mcap_file(bag), "rb") as f:
+        assert make_reader(f).get_summary() is not None  # closed with its summary
+
+
+def test_sim_ctrl_c_mid_flight(tmp_path, ros_env):
+    # ready: the verb's Python has started (its only output comes at the end); the random moment falls
+    # in start-up or in flight (10 periods at 0.1x real time: 8.5 s)
+    rc, text = interrupt(["sim", "--periods", "10", "--free-running", "--rate", "0.1"], r"^", tmp_path / "sim.log",
+                         extra_s=6.0, env=ros_env)
+    assert rc == 130, text
+    assert re.search(r"fwuav( sim)?: (stopped by SIGINT|interrupted)", text), text
+
+
+def test_replay_ctrl_c(tmp_path, ros_env, small_bag):
+    rc, text = interrupt(["replay", str(small_bag), "--rate", "0.05"], r"^", tmp_path / "replay.log", extra_s=5.0,
+                         env=ros_env)
+    assert rc == 130, text
+    assert re.search(r"fwuav( replay)?: (stopped by SIGINT|interrupted)", text), text
+
+
+def test_bench_ctrl_c_while_its_nodes_run(tmp_path, ros_env):
+    rc, text = interrupt(["bench", "--only", "node", "--node-periods", "30", "--node-repeats", "5",
+                          "--memory-periods", "0"], r"sim_node \(lock-step", tmp_path / "bench.log", extra_s=3.0,
+                         env=ros_env)
+    assert rc == 130, text
+    assert "fwuav bench: interrupted (SIGINT)" in text, text
+
+
+def test_bench_sigterm_to_the_verb_alone_stops_its_nodes(tmp_path, ros_env):
+    rc, text = interrupt(["bench", "--only", "node", "--node-periods", "30", "--node-repeats", "5",
+                          "--memory-periods", "0"], r"sim_node \(lock-step", tmp_path / "bench.log",
+                         sig=signal.SIGTERM, whole_group=False, extra_s=3.0, env=ros_env)
+    assert rc == 143, text
+    assert "fwuav bench: interrupted (SIGTERM)" in text, text
+
+
+def test_hover_sigterm_to_the_verb_alone_stops_its_workers(tmp_path):
+    orbit = tmp_path / "orbit.yaml"
+    rc, text = interrupt(["hover", "--starts", "2", "--workers", "2", "--screen", "16", "-o", str(orbit)],
+                         r"engine:", tmp_path / "hover.log", sig=signal.SIGTERM, whole_group=False)
+    assert rc == 143, text
+    assert "fwuav hover: interrupted after" in text and not orbit.exists(), text
+
+
+def test_campaign_sigterm_to_the_verb_alone_keeps_the_finished_runs(tmp_path):
+    out = tmp_path / "camp"
+    rc, text = interrupt(["campaign", "--controller", "open-loop", "--runs", "400", "--periods", "5", "--workers", "2",
+                          "-o", str(out)], r"fwuav campaign: 400 runs", tmp_path / "camp.log", sig=signal.SIGTERM,
+                         whole_group=False)
+    assert rc == 143, text
+    assert "interrupted" in text and "Resume with:" in text, text
