@@ -29,6 +29,15 @@ def scenario(tmp: Path, name: str, edit) -> Path:
     return path
 
 
+def scenario_text(tmp: Path, name: str, edit) -> Path:
+    """A scenario file as a user may type it: hover_abdomen dumped, then its text edited."""
+    doc = yaml.safe_load(resolve("hover_abdomen").read_text())
+    doc["initial_state"]["R"] = {"matrix": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], "project_to_so3": False}
+    path = tmp / f"{name}.yaml"
+    path.write_text(edit(yaml.safe_dump(doc, sort_keys=False)))
+    return path
+
+
 def reflection(doc, project=None):
     doc["initial_state"]["R"] = {"matrix": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]}
     if project is not None:
@@ -77,6 +86,21 @@ SCENARIO = {
         lambda t: fwuav("simulate", scenario(t, "f", lambda d: d["kinematics"].update(f=-11.7)), "-o", t / "out.npz"),
         r"kinematics\.f: must be in \(0, inf\) Hz, got -11\.7", ["out.npz"]),
 }
+
+SCENARIO.update({  # what YAML itself accepts but nobody meant (fwuav_sim.yamlfile)
+    "yaml_syntax_error": (lambda t: fwuav("simulate", scenario_text(t, "syn", lambda x: x + "  oops: [1,\n"),
+                                          "-o", t / "out.npz"),
+                          r"invalid scenario: .*syn\.yaml:\d+:1: not valid YAML: expected the node content", ["out.npz"]),
+    "duplicate_key": (lambda t: fwuav("simulate", scenario_text(t, "dup", lambda x: x + "simulation:\n  periods: 9\n"),
+                                      "-o", t / "out.npz"),
+                      r"dup\.yaml:\d+:1: key 'simulation' given twice \(first at line \d+\)", ["out.npz"]),
+    "yes_as_boolean": (lambda t: fwuav("sim", "--scenario", scenario_text(
+        t, "yes", lambda x: x.replace("project_to_so3: false", "project_to_so3: yes"))),
+        r"yes\.yaml:\d+:\d+: 'yes' is a boolean in YAML 1\.1; write true or false", []),
+    "octal_number": (lambda t: fwuav("simulate", scenario_text(
+        t, "oct", lambda x: x.replace("substeps_per_period: 100", "substeps_per_period: 0100")), "-o", t / "out.npz"),
+        r"oct\.yaml:\d+:\d+: '0100' is an octal number in YAML 1\.1 \(64\)", ["out.npz"]),
+})
 
 CLI_ARGUMENTS = {
     "bench_repeats_0": (lambda t: fwuav("bench", "--repeats", 0), r"argument --repeats: must be an integer >= 1, got 0",
@@ -133,7 +157,10 @@ PARAMS_FILES = {
     "missing": (lambda t: fwuav("sim", "--params-file", t / "missing.yaml"),
                 r"params file .*missing\.yaml: no such file", []),
     "not_yaml": (lambda t: fwuav("sim", "--params-file", params_file(t, "fwuav_sim:\n  ros__parameters:\n    a: [1,\n")),
-                 r"params file .*params\.yaml: not valid YAML \(line 4: ", []),
+                 r"params file .*params\.yaml:4:1: not valid YAML: expected the node content", []),
+    "duplicate_key": (lambda t: fwuav("sim", "--params-file", params_file(
+        t, "fwuav_sim:\n  ros__parameters:\n    periods: 3\n    periods: 30\n")),
+        r"params file .*params\.yaml:4:5: key 'periods' given twice \(first at line 3\)", []),
     "binary": (lambda t: node(SIM, "--params-file", params_file(t, PNG)),
                r"params file .*params\.yaml: not a UTF-8 text file \(byte 0 is 0x89\)", []),
     "top_level_list": (lambda t: node(REPLAY, "--params-file", params_file(t, "- rate: 2\n")),

@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from fwuav_sim import yamlfile
 from fwuav_sim.model.kinematics import AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
 from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.params import ParameterError
@@ -134,12 +134,13 @@ def _delta(value: Any, path: str, T: float) -> DeltaSchedule:
     return DeltaSchedule(knots=knots, t0_s=0.0, dt_s=T / n_s)
 
 
-def parse_scenario(text: str, source: str = "scenario") -> Scenario:
-    """Validate a scenario document; raises ScenarioError naming the key on any problem."""
+def parse_scenario(text: str, source: str = "scenario", file: str | None = None) -> Scenario:
+    """Validate a scenario document; raises ScenarioError naming the key on any problem (a YAML
+    problem as ``FILE:LINE:COLUMN: why``, fwuav_sim.yamlfile)."""
     try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"{source}: not valid YAML: {exc}") from None
+        doc = yamlfile.load(text, file or source)
+    except yamlfile.YamlFileError as exc:
+        raise ScenarioError(str(exc)) from None
     doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta", "orbit"})
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
@@ -237,4 +238,4 @@ def read_text(path: Path) -> str:
 
 def load_scenario(name_or_path: str) -> Scenario:
     path = resolve(name_or_path)
-    return parse_scenario(read_text(path), source=path.name)
+    return parse_scenario(read_text(path), source=path.name, file=str(path))

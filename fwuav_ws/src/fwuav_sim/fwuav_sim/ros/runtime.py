@@ -145,7 +145,7 @@ def ros_arguments_problem(argv: list[str]) -> str:
                     return "--params-file: no file given"
                 problem = params_file_problem(value)
                 if problem:
-                    return f"params file {value}: {problem}"
+                    return f"params file {problem if problem.startswith(f'{value}:') else f'{value}: {problem}'}"
             elif value is None or ":=" not in value or value.startswith(":="):
                 return f"{a} {value}: expected {a} name:=value" if value else f"{a}: expected {a} name:=value"
     return ""
@@ -154,7 +154,7 @@ def ros_arguments_problem(argv: list[str]) -> str:
 def params_file_problem(path: str) -> str:
     """Why ``path`` is not a ROS 2 parameters file (``NODE: {ros__parameters: {name: value}}``,
     node names possibly nested in namespaces or ``/**``), or "" if it looks like one."""
-    import yaml
+    from fwuav_sim import yamlfile
 
     p = Path(path)
     if not p.exists():
@@ -169,12 +169,10 @@ def params_file_problem(path: str) -> str:
         return f"not a UTF-8 text file (byte {exc.start} is 0x{exc.object[exc.start]:02x})"
     if "\x00" in text:
         return "not a text file (it contains NUL bytes)"
-    try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}: " if mark is not None else ""
-        return f"not valid YAML ({where}{getattr(exc, 'problem', None) or exc})"
+    try:  # a key given twice, or a key that is not a name, refused (rcl would read it silently)
+        doc = yamlfile.load(text, path, yaml11_scalars=False)
+    except yamlfile.YamlFileError as exc:
+        return str(exc)  # "PATH:LINE:COLUMN: why"
     expected = "expected NODE_NAME: {ros__parameters: {name: value, ...}}"
     if doc is None:
         return ""  # an empty file sets nothing, as rcl reads it
