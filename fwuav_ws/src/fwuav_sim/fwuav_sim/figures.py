@@ -147,17 +147,23 @@ def figure_energy(s: dict, directory: Path) -> list[Path]:
     return out
 
 
-def plot_bag(bag: str, output: str) -> int:
+#: What ``plot_bag`` writes into its folder.
+PLOT_OUTPUTS = tuple(f"{stem}.{ext}" for stem in ("fig2_flight", "fig3_energy") for ext in ("png", "svg"))
+
+
+def plot_bag(bag: str, output: str, force: bool = False) -> int:
     """Fig. 2 and Fig. 3 panels of the flight in ``bag`` into ``output`` (the work of ``./fwuav plot``)."""
     import matplotlib
 
+    from fwuav_sim.outputs import OutputError, check_outputs
+
     matplotlib.use("Agg")
     try:
+        out = check_outputs(output, "-o/--output", PLOT_OUTPUTS, force)
         s = load_series(bag)
-    except (BagError, OSError) as exc:
+    except (BagError, OSError, OutputError) as exc:
         print(f"fwuav plot: {exc}", file=sys.stderr)
         return 2
-    out = Path(output)
     out.mkdir(parents=True, exist_ok=True)
     paths = figure_flight(s, out) + figure_energy(s, out)
     print(f"{len(s['t'])} body states, t = {s['t'][0]:.6g} .. {s['t'][-1]:.6g} s; wrote " +

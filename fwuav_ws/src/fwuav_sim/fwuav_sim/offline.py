@@ -9,7 +9,7 @@ import numpy as np
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import Trajectory
 from fwuav_sim.model.simulate import simulate
-from fwuav_sim.outputs import OutputError, check_file, check_dir
+from fwuav_sim.outputs import OutputError, check_new_file, check_outputs
 from fwuav_sim.scenario import Scenario, ScenarioError, load_scenario
 
 #: CSV column names of each multi-column quantity.
@@ -51,7 +51,7 @@ def write_csv(arrays: dict[str, np.ndarray], directory: Path) -> None:
                    header=",".join(["t_s", *cols]), comments="", fmt="%.17g")
 
 
-def simulate_to_files(scenario: str, output: str, csv: str | None = None) -> int:
+def simulate_to_files(scenario: str, output: str, csv: str | None = None, force: bool = False) -> int:
     """Fly ``scenario`` and write ``output`` (.npz) and, if given, one CSV per quantity into ``csv``.
     Exit status: 0 done, 1 the flight stopped early (what it had is written), 2 invalid scenario."""
     try:
@@ -60,9 +60,9 @@ def simulate_to_files(scenario: str, output: str, csv: str | None = None) -> int
         print(f"fwuav simulate: invalid scenario: {exc}", file=sys.stderr)
         return 2
     try:  # both outputs checked before any work
-        out = check_file(output, "-o/--output", suffix=".npz")
+        out = check_new_file(output, "-o/--output", force, suffix=".npz")
         if csv:
-            check_dir(csv, "--csv")
+            check_outputs(csv, "--csv", [f"{name}.csv" for name in COLUMNS], force)
     except OutputError as exc:
         print(f"fwuav simulate: {exc}", file=sys.stderr)
         return 2

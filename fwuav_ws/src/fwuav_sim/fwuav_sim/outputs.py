@@ -57,6 +57,27 @@ def check_file(path: str | Path, what: str, suffix: str = "") -> Path:
     return p
 
 
+def check_new_file(path: str | Path, what: str, force: bool, suffix: str = "") -> Path:
+    """A file a verb writes, under the one policy for existing outputs (docs/commands.md, "Existing
+    outputs"): an existing file is refused unless ``force``; otherwise as ``check_file``."""
+    p = check_file(path, what, suffix)
+    if p.exists() and not force:
+        raise OutputError(f"{what} {p}: exists; give another name, or --force to replace it")
+    return p
+
+
+def check_outputs(path: str | Path, what: str, names, force: bool) -> Path:
+    """A folder a verb writes the files ``names`` into, under the same policy: refused if one of them
+    is there already unless ``force`` (which replaces those and touches nothing else in the folder)."""
+    p = check_dir(path, what)
+    clash = sorted(n for n in names if (p / n).exists()) if p.is_dir() else []
+    if clash and not force:
+        more = f" and {len(clash) - 1} more of its outputs" if len(clash) > 1 else ""
+        raise OutputError(f"{what} {p}: holds {clash[0]}{more} from an earlier run; give another folder, "
+                          "or --force to replace them")
+    return p
+
+
 def check_dir(path: str | Path, what: str, empty: bool = False) -> Path:
     """A folder that will be filled: an existing writable folder (empty, if ``empty``), or a path
     that can be created."""

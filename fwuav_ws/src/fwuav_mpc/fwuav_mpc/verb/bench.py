@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import count, ranged
+from fwuav_sim.verb import add_force, count, ranged
 
 NAME = "bench"
 HELP = "benchmark the flight model, the simulator node + recorder and the MPC"
@@ -38,17 +38,26 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", metavar="FILE",
                         help="also write the figures to FILE (strict JSON; with one section its keys at the top "
                              "level, e.g. --only model: single_ms_per_period, batch128_ms_per_period, ...)")
+    add_force(parser)
 
 
 def main(args: argparse.Namespace) -> int:
     import json
+    import sys
     from pathlib import Path
 
     from fwuav_mpc.ros.realtime_bench import realtime_section
     from fwuav_mpc.studies.bench import mpc_section
     from fwuav_sim.benchmark import model_section
+    from fwuav_sim.outputs import OutputError, check_new_file
     from fwuav_sim.ros.bench_node import node_section
 
+    if args.json:
+        try:  # before any measurement
+            check_new_file(args.json, "--json", args.force)
+        except OutputError as exc:
+            print(f"fwuav bench: {exc}", file=sys.stderr)
+            return 2
     sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section}
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}

@@ -15,6 +15,7 @@ from fwuav_sim.studies.hover import (NEARLY_FEASIBLE, Abandonment, HoverProblem,
                                      solve_start, unpack, vector_from)
 from fwuav_sim.engine import first_done, result_of
 from fwuav_sim.model.params import ParameterError
+from fwuav_sim.outputs import OutputError, check_new_file
 from fwuav_sim.scenario import ScenarioError, load_scenario
 
 
@@ -238,6 +239,11 @@ def main(args) -> int:
         return 2
     out = Path(args.output or f"runs/hover/orbit_{problem.variant}_{problem.abdomen}"
                + ("_polished" if args.polish else f"_seed{args.seed}") + ".yaml")
+    try:  # before the search: an orbit file is not replaced without --force
+        check_new_file(out, "-o/--output", bool(getattr(args, "force", False)))
+    except OutputError as exc:
+        print(f"fwuav hover: {exc}", file=sys.stderr)
+        return 2
     t0 = time.perf_counter()
     print(f"hover orbit: variant {problem.variant}, abdomen {problem.abdomen}, {problem.n} variables, "
           + (f"polish of {args.polish}" if args.polish else

@@ -44,10 +44,14 @@ def sensitivity(args) -> int:
 
     from fwuav_sim.model.params import ParameterError
 
+    from fwuav_sim.outputs import OutputError, check_new_file
+
     try:
+        if args.json:
+            check_new_file(args.json, "--json", bool(getattr(args, "force", False)))
         orbit = load_scenario(args.orbit)
         values, computed = table2(orbit, args.recipe, args.frame)
-    except (ScenarioError, ParameterError) as exc:
+    except (ScenarioError, ParameterError, OutputError) as exc:
         print(f"fwuav sensitivity: {exc}", file=sys.stderr)
         return 2
     print(f"Table 2 by the {HEADERS[args.recipe].format(eps=CLEAN_EPS, frame=args.frame)}")
@@ -116,16 +120,22 @@ def fig3(with_name: str, without_name: str, path_stem: Path) -> tuple[list[Path]
     return paths, change
 
 
+#: What ``abdomen_study`` writes into its folder.
+ABDOMEN_OUTPUTS = tuple(f"{stem}.{ext}" for stem in ("fig3_table1", "fig3_optimized") for ext in ("png", "svg"))
+
+
 def abdomen_study(args) -> int:
     """Paper Fig. 3 and Table 1 beside the paper: the figure of Table 1 (what the paper plots) and of
     the chosen optimized orbits, then Table 1's J as evaluated here and the optimized orbits' J."""
+    from fwuav_sim.outputs import OutputError, check_outputs
+
     try:
         for name in (args.with_orbit, args.without_orbit):
             load_scenario(name)
-    except ScenarioError as exc:
+        out = check_outputs(args.output, "-o/--output", ABDOMEN_OUTPUTS, bool(getattr(args, "force", False)))
+    except (ScenarioError, OutputError) as exc:
         print(f"fwuav abdomen-study: {exc}", file=sys.stderr)
         return 2
-    out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
     print("Fig. 3 (paper §4.4; the paper: undulation lowers J by about 12 %):")
     for stem, (w, wo) in (("fig3_table1", ("hover_abdomen", "hover_no_abdomen")),

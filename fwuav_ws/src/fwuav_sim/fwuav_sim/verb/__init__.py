@@ -83,6 +83,11 @@ def positive(text: str) -> float:
     return value
 
 
+def add_force(parser: argparse.ArgumentParser) -> None:
+    """``--force``: the one way to replace an existing output (docs/commands.md, "Existing outputs")."""
+    parser.add_argument("--force", action="store_true", help="replace outputs that exist already (refused otherwise)")
+
+
 def add_ros_arguments(parser: argparse.ArgumentParser) -> None:
     """``--params-file`` and ``--ros-args ...`` of every verb that runs a node."""
     parser.add_argument("--params-file", help="ROS parameter YAML file for the node")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import os
 
-from fwuav_sim.verb import count, positive, scheduler_address
+from fwuav_sim.verb import add_force, count, positive, scheduler_address
 
 NAME = "hover"
 HELP = "hover-orbit optimizer (multistart SQP, paper §4.3) to a scenario file"
@@ -38,6 +38,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--polish", metavar="ORBIT.yaml", help="re-converge from this orbit instead of random starts")
     parser.add_argument("-o", "--output", help="orbit scenario file to write (default "
                                                "runs/hover/orbit_VARIANT_ABDOMEN_seedS.yaml)")
+    add_force(parser)
 
 
 def main(args: argparse.Namespace) -> int:

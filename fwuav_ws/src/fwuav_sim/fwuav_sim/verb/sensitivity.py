@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import argparse
 
+from fwuav_sim.verb import add_force
+
 NAME = "sensitivity"
 HELP = "paper Table 2: force and moment change per unit Delta (clean or the published recipe), with the paper's"
 
@@ -17,6 +19,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--frame", choices=["inertial", "body"], default="inertial",
                         help="frame of the force for --recipe clean (the moment is in the body frame)")
     parser.add_argument("--json", metavar="FILE", help="also write the table as JSON")
+    add_force(parser)
 
 
 def main(args: argparse.Namespace) -> int:
