@@ -145,6 +145,11 @@ NODE_PARAMETERS = {
     "malformed_override": (lambda t: node(SIM, "-p", "periods"), r"-p periods: expected -p name:=value", []),
     "sim_verb_periods_negative": (lambda t: fwuav("sim", "--periods", -1),
                                   r"periods: must be an integer in \[0, 10000000\], got -1", []),
+    "mpc_reference_unknown": (lambda t: node(MPC, "-p", "reference:=orbit_nosuch"),
+                              r"reference: orbit_nosuch: no such file or shipped scenario \(shipped: hover_abdomen, "
+                              r".*orbit_paper_varying", []),
+    "sensitivity_orbit_unknown": (lambda t: fwuav("sensitivity", "--orbit", "nosuch"),
+                                  r"--orbit nosuch: no such file or shipped scenario \(shipped: hover_abdomen, ", []),
     "mpc_time_budget_0": (lambda t: node(MPC, "-p", "time_budget_s:=0"),
                           r"time_budget_s: must be a number in \[0\.01, 3600\], got 0\.0", []),
     "record_chunk_bytes": (lambda t: node(REC, "-p", f"output:={t / 'bag'}", "-p", "chunk_bytes:=10"),

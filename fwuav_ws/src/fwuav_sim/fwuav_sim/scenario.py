@@ -201,7 +201,12 @@ def resolve(name_or_path: str) -> Path:
                       *_installed_candidates(name_or_path)):
         if candidate.exists():
             return candidate
-    raise ScenarioError(f"{name_or_path}: no such file or shipped scenario")
+    raise ScenarioError(f"{name_or_path}: no such file or shipped scenario (shipped: {', '.join(shipped_names())})")
+
+
+def shipped_names() -> list[str]:
+    """The names of the scenarios and orbits shipped in the package's scenarios/ (without .yaml)."""
+    return sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
 
 def _installed_candidates(name: str) -> list[Path]:

@@ -68,7 +68,10 @@ class MpcNode(Node):
     def __init__(self) -> None:
         super().__init__("fwuav_mpc")
         v = node_runtime.declare(self, PARAMS)
-        orbit = load_scenario(v["reference"])
+        try:
+            orbit = load_scenario(v["reference"])
+        except ScenarioError as exc:  # name the parameter too: "reference: orbit_x: no such file ..."
+            raise ScenarioError(f"reference: {exc}") from None
         if v["variant"]:
             orbit = with_variant(orbit, v["variant"])
         self.problem = problem_from(orbit, n_s=v["n_s"], horizon_periods=v["horizon_periods"],

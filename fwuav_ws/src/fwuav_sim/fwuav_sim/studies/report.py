@@ -49,7 +49,10 @@ def sensitivity(args) -> int:
     try:
         if args.json:
             check_new_file(args.json, "--json", bool(getattr(args, "force", False)))
-        orbit = load_scenario(args.orbit)
+        try:
+            orbit = load_scenario(args.orbit)
+        except ScenarioError as exc:
+            raise ScenarioError(f"--orbit {exc}") from None
         values, computed = table2(orbit, args.recipe, args.frame)
     except (ScenarioError, ParameterError, OutputError) as exc:
         print(f"fwuav sensitivity: {exc}", file=sys.stderr)
@@ -130,8 +133,11 @@ def abdomen_study(args) -> int:
     from fwuav_sim.outputs import OutputError, check_outputs
 
     try:
-        for name in (args.with_orbit, args.without_orbit):
-            load_scenario(name)
+        for flag, name in (("--with-orbit", args.with_orbit), ("--without-orbit", args.without_orbit)):
+            try:
+                load_scenario(name)
+            except ScenarioError as exc:
+                raise ScenarioError(f"{flag} {exc}") from None
         out = check_outputs(args.output, "-o/--output", ABDOMEN_OUTPUTS, bool(getattr(args, "force", False)))
     except (ScenarioError, OutputError) as exc:
         print(f"fwuav abdomen-study: {exc}", file=sys.stderr)
