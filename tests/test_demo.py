@@ -58,6 +58,8 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     assert " T" in s[0]["message"] and "solve " in s[0]["message"]  # the ratio, as the status says it
     assert "weighted error ||W_x o (X - X_d)|| at the period boundaries" in run.stdout
     assert "period 0: J" in run.stdout and "outcome: STABILISED" in run.stdout
+    svg = (out / "fig4_mpc.svg").read_text()  # Delta in the unit of every command and flag
+    assert "[rad]" in svg  # the Delta panel's axis (angular velocity is [rad/s], attitude [deg])
     assert "refused" not in (out / "logs" / "sim.log").read_text()
 
 

@@ -53,6 +53,11 @@ def test_command_and_status_for_period_zero(closed_loop):
     assert "WALL-CLOCK CAP" not in status[0].message and 1 <= jacobians <= 3  # 1 per descent, 1 + 2 extra starts
     assert np.abs(np.asarray(cmds[0].delta)).max() > 0.0
     assert "period 0: J" in closed_loop["mpc"] and "refused" not in closed_loop["sim"]
+    # the printed max|Delta| is the applied command's (the recorded one), the horizon's labelled as such
+    m = re.search(r"max\|Delta\| (\d\.\d{3}) rad applied \(horizon of 2 periods: (\d\.\d{3}) rad\)", closed_loop["mpc"])
+    assert m, closed_loop["mpc"]
+    assert float(m.group(1)) == pytest.approx(np.abs(np.asarray(cmds[0].delta)).max(), abs=5e-4)
+    assert float(m.group(2)) >= float(m.group(1))
 
 
 def test_recorded_flight_is_the_offline_flight_with_the_command(closed_loop):

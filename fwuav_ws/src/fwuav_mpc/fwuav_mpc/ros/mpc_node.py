@@ -141,7 +141,8 @@ class MpcNode(Node):
         self.pub_status.publish(ros_io.status_message(period, t0_s, wall, it, J, J0, ok, why))
         self.schedule.sent(period, knots)
         print(f"period {period}: J {J0:.4g} -> {J:.4g} in {wall:.2f} s, {it} iterations, "
-              f"max|Delta| {np.abs(z).max():.3f} rad, {'ok' if ok else 'FALLBACK'}: {why}", flush=True)
+              f"max|Delta| {np.abs(knots).max():.3f} rad applied (horizon of {pb.horizon_periods} periods: "
+              f"{np.abs(z).max():.3f} rad), {'ok' if ok else 'FALLBACK'}: {why}", flush=True)
 
     def run(self, stop) -> int:
         print("mpc ready", flush=True)

@@ -83,9 +83,9 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     for c in cmds:
         knots = np.asarray(c.delta).reshape(6, -1)
         for j in range(6):
-            a.plot(np.asarray(c.knot_times_s) * 1e3, np.rad2deg(knots[j]), color=f"C{j}", ls=("-", "--")[j % 2],
+            a.plot(np.asarray(c.knot_times_s) * 1e3, knots[j], color=f"C{j}", ls=("-", "--")[j % 2],
                    marker=".", ms=3, lw=1.1, label=f"${NAMES[j]}$" if c is cmds[0] else None)
-    a.set_ylabel("[deg]")
+    a.set_ylabel(r"$\Delta$ [rad]")  # the unit of every command, flag and status line
     a.set_title(r"(e) control inputs $\Delta$ (the applied first period of each solve)", fontsize=10)
     a.grid(alpha=0.3)
     if cmds:
