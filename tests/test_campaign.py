@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -159,21 +160,31 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         stop_group(scheduler)
 
 
-def test_a_worker_without_the_project_is_refused_in_one_line_before_any_run(tmp_path):
-    """The scheduler started with ./fwuav exec (the project's environment) passes the engine's check;
-    a worker started with the venv's dask but without it cannot import fwuav: the campaign names that
-    worker and the fix in one line, exits 2, and leaves no folder behind."""
+@pytest.mark.parametrize("bare", ["worker", "scheduler"])
+def test_a_scheduler_or_worker_without_the_project_is_refused_in_one_line_before_any_run(tmp_path, bare):
+    """One of scheduler and worker started with ./fwuav exec (the project's environment), the other
+    with the venv's dask but without it (it cannot import fwuav): the campaign names the one that
+    cannot, and the fix, in one line, exits 2, and leaves no folder behind (without the check, such a
+    scheduler fails every run with "Error during deserialization of the task graph", such a worker
+    with a ModuleNotFoundError traceback)."""
+    plain = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "AMENT_PREFIX_PATH")}
+
+    def start(role: str, args: list[str], log: Path) -> subprocess.Popen:
+        if role == bare:
+            argv, env = [sys.executable, "-m", f"distributed.cli.dask_{role}", *args], plain
+        else:
+            argv, env = [FWUAV, "exec", "--", "dask", role, *args], None
+        return subprocess.Popen(argv, env=env, cwd=tmp_path, stdout=open(log, "w"), stderr=subprocess.STDOUT,
+                                start_new_session=True)
+
     sched_file = tmp_path / "scheduler.json"
-    scheduler = start_in_own_group([FWUAV, "exec", "--", "dask", "scheduler", "--host", "127.0.0.1", "--port", "0",
-                                    "--no-dashboard", "--scheduler-file", str(sched_file)], tmp_path / "scheduler.log")
-    bare = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "AMENT_PREFIX_PATH")}
+    scheduler = start("scheduler", ["--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file",
+                                    str(sched_file)], tmp_path / "scheduler.log")
     workers = None
     try:
         address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
-        workers = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
-                                    "--no-dashboard", "--host", "127.0.0.1"], env=bare, cwd=tmp_path,
-                                   stdout=open(tmp_path / "worker.log", "w"), stderr=subprocess.STDOUT,
-                                   start_new_session=True)
+        workers = start("worker", [address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
+                        tmp_path / "worker.log")
         end = time.monotonic() + 120
         while "Registered to" not in (tmp_path / "worker.log").read_text() and time.monotonic() < end:
             time.sleep(0.1)
@@ -186,10 +197,77 @@ def test_a_worker_without_the_project_is_refused_in_one_line_before_any_run(tmp_
     assert run.returncode == 2, run.stdout + run.stderr
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in run.stderr, run.stderr
-    assert f"--scheduler {address}: worker tcp://127.0.0.1:" in lines[0], lines[0]
+    who = "worker tcp://127.0.0.1:" if bare == "worker" else "the scheduler"
+    assert f"--scheduler {address}: {who}" in lines[0], lines[0]
     assert "cannot import the project (ModuleNotFoundError: No module named 'fwuav_sim')" in lines[0], lines[0]
-    assert "./fwuav exec -- dask worker" in lines[0], lines[0]
+    assert f"./fwuav exec -- dask {bare}" in lines[0], lines[0]
     assert not out.exists()
+
+
+def test_a_worker_running_other_fwuav_code_is_refused(tmp_path):
+    """A worker importing a copy of the packages with one line changed (another checkout, another
+    commit) is refused, naming both code ids and where each came from."""
+    copy = tmp_path / "other"
+    for pkg in ("fwuav_sim", "fwuav_mpc"):
+        shutil.copytree(ROOT / "fwuav_ws" / "src" / pkg / pkg, copy / pkg / pkg,
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    with open(copy / "fwuav_sim" / "fwuav_sim" / "geometry.py", "a") as f:
+        f.write("# a change on another checkout\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(copy / "fwuav_sim"), str(copy / "fwuav_mpc"),
+                                                       os.environ.get("PYTHONPATH", "")]))
+    sched_file = tmp_path / "scheduler.json"
+    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
+                                   tmp_path / "scheduler.log")
+    workers = None
+    try:
+        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
+        workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
+                                      "--no-dashboard", "--host", "127.0.0.1"], tmp_path / "worker.log", env)
+        end = time.monotonic() + 120
+        while "Registered to" not in (tmp_path / "worker.log").read_text() and time.monotonic() < end:
+            time.sleep(0.1)
+        run = campaign([*OPEN, "--scheduler", address], tmp_path / "refused")
+    finally:
+        if workers is not None:
+            stop_group(workers)
+        stop_group(scheduler)
+    assert run.returncode == 2, run.stdout + run.stderr
+    assert re.search(rf"worker tcp://127\.0\.0\.1:\d+ runs other fwuav code \([0-9a-f]{{12}} at {re.escape(str(copy))}/"
+                     r"fwuav_sim, this client [0-9a-f]{12} at ", run.stderr), run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1, run.stderr
+
+
+class _FailingEngine:
+    """An engine whose every run fails on the worker (as a worker without the project would)."""
+
+    n_workers = 2
+
+    def describe(self) -> str:
+        return "a test engine"
+
+    def worker_memory_mb(self) -> dict:
+        return {}
+
+    def map_unordered(self, fn, items, key_prefix=""):
+        from fwuav_sim.engine import Done
+
+        for i, item in enumerate(items):
+            yield Done(i, item, None, f"RuntimeError: boom {i}\nsecond line")
+
+
+def test_a_campaign_whose_runs_all_fail_says_why_in_one_line_and_blocks_nothing(tmp_path, capsys):
+    from fwuav_mpc.studies.campaign import check_dir, make_config, prepare_dir, run_campaign
+
+    cfg = make_config("small", None, 5, "open-loop", "paper", 0, 0.05, 40, "boundaries")
+    out = tmp_path / "c"
+    prepare_dir(out, cfg, 3)
+    rc = run_campaign(cfg, 3, out, _FailingEngine(), "./fwuav campaign ...")
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("fwuav campaign:")]
+    assert rc == 1
+    assert err == ["fwuav campaign: all 3 runs failed, the table is empty; the first: run 0: RuntimeError: boom 0"]
+    assert not (out / "runs.parquet").exists()
+    check_dir(out, make_config("small", None, 7, "open-loop", "paper", 1, 0.05, 40, "boundaries"))  # not refused
 
 
 def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
