@@ -163,3 +163,10 @@ def test_campaign_sigterm_to_the_verb_alone_keeps_the_finished_runs(tmp_path):
                          whole_group=False)
     assert rc == 143, text
     assert "interrupted" in text and "Resume with:" in text, text
+
+
+@pytest.mark.parametrize("sig, whole_group, rc_expected", [(signal.SIGINT, True, 130), (signal.SIGTERM, False, 143)])
+def test_mpc_waiting_for_the_simulator(tmp_path, ros_env, sig, whole_group, rc_expected):
+    rc, text = interrupt(["mpc"], r"mpc ready", tmp_path / "mpc.log", sig=sig, whole_group=whole_group, env=ros_env)
+    assert rc == rc_expected, text
+    assert f"fwuav mpc: stopped by {signal.Signals(sig).name}" in text, text
