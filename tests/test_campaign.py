@@ -135,20 +135,14 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
 
 
 def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_path):
-    sched_file = tmp_path / "scheduler.json"
-    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
-                                   tmp_path / "scheduler.log")
+    scheduler, address = _scheduler(tmp_path)
     workers = None
     try:
-        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
         assert address.startswith("tcp://127.0.0.1:")
         workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file",
-                                      str(sched_file), "--nworkers", "2", "--nthreads", "1", "--no-dashboard",
-                                      "--host", "127.0.0.1"], tmp_path / "workers.log")
-        end = time.monotonic() + 120  # both workers registered before the campaign connects (a safety net)
-        while (tmp_path / "workers.log").read_text().count("Registered to") < 2 and time.monotonic() < end:
-            time.sleep(0.1)
+                                      str(tmp_path / "scheduler.json"), "--nworkers", "2", "--nthreads", "1",
+                                      "--no-dashboard", "--host", "127.0.0.1"], tmp_path / "workers.log")
+        _registered(tmp_path / "workers.log", 2)  # both workers before the campaign connects
         out = tmp_path / "sched"
         run = campaign([*OPEN, "--scheduler", address], out)
         assert run.returncode == 0, run.stdout + run.stderr + (tmp_path / "workers.log").read_text()
@@ -185,9 +179,7 @@ def test_a_scheduler_or_worker_without_the_project_is_refused_in_one_line_before
         address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
         workers = start("worker", [address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
                         tmp_path / "worker.log")
-        end = time.monotonic() + 120
-        while "Registered to" not in (tmp_path / "worker.log").read_text() and time.monotonic() < end:
-            time.sleep(0.1)
+        _registered(tmp_path / "worker.log")
         out = tmp_path / "refused"
         run = campaign([*OPEN, "--scheduler", address], out)
     finally:
@@ -215,18 +207,12 @@ def test_a_worker_running_other_fwuav_code_is_refused(tmp_path):
         f.write("# a change on another checkout\n")
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(copy / "fwuav_sim"), str(copy / "fwuav_mpc"),
                                                        os.environ.get("PYTHONPATH", "")]))
-    sched_file = tmp_path / "scheduler.json"
-    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
-                                   tmp_path / "scheduler.log")
+    scheduler, address = _scheduler(tmp_path)
     workers = None
     try:
-        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
         workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
                                       "--no-dashboard", "--host", "127.0.0.1"], tmp_path / "worker.log", env)
-        end = time.monotonic() + 120
-        while "Registered to" not in (tmp_path / "worker.log").read_text() and time.monotonic() < end:
-            time.sleep(0.1)
+        _registered(tmp_path / "worker.log")
         run = campaign([*OPEN, "--scheduler", address], tmp_path / "refused")
     finally:
         if workers is not None:
@@ -268,6 +254,26 @@ def test_a_campaign_whose_runs_all_fail_says_why_in_one_line_and_blocks_nothing(
     assert err == ["fwuav campaign: all 3 runs failed, the table is empty; the first: run 0: RuntimeError: boom 0"]
     assert not (out / "runs.parquet").exists()
     check_dir(out, make_config("small", None, 7, "open-loop", "paper", 1, 0.05, 40, "boundaries"))  # not refused
+
+
+def _scheduler(tmp_path: Path) -> tuple[subprocess.Popen, str]:
+    """A Dask scheduler on 127.0.0.1 (a free port, tmp_path/scheduler.json) in its own group, and its address."""
+    sched_file = tmp_path / "scheduler.json"
+    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
+                                   tmp_path / "scheduler.log")
+    try:
+        return scheduler, _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
+    except BaseException:
+        stop_group(scheduler)
+        raise
+
+
+def _registered(log: Path, n: int = 1) -> None:
+    """Until ``n`` workers logging to ``log`` registered with their scheduler (a safety net of 120 s)."""
+    end = time.monotonic() + 120
+    while log.read_text().count("Registered to") < n and time.monotonic() < end:
+        time.sleep(0.1)
 
 
 def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
