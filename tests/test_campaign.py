@@ -417,6 +417,8 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     back = CampaignConfig.from_json(old)
     assert (back.weighting, back.mpc_solver) == ("paper", NOT_RECORDED)
     (tmp_path / CONFIG).write_text(json.dumps({"config": old}))
+    (tmp_path / "parts").mkdir()  # one finished run: the folder holds a run to keep (an empty one may be taken over)
+    (tmp_path / "parts" / "run-0.parquet").write_bytes(b"")
     for weighting in ("boundaries", "paper"):
         with pytest.raises(CampaignError, match="weighting = 'paper'" if weighting == "boundaries" else "mpc_solver"):
             check_dir(tmp_path, make_config("small", periods=3, weighting=weighting))

@@ -144,8 +144,7 @@ def probe(packages=%r):
         for name in packages:
             root = os.path.dirname(os.path.realpath(importlib.import_module(name).__file__))
             roots.append(root)
-            for folder, dirs, files in sorted(os.walk(root, followlinks=True)):
-                dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            for folder, _, files in sorted(os.walk(root, followlinks=True)):
                 for f in sorted(files):
                     if f.endswith(".py"):
                         path = os.path.join(folder, f)
