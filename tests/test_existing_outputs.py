@@ -64,6 +64,16 @@ def test_an_existing_output_is_refused_and_kept(case, tmp_path, ros_env):
     assert old.read_bytes() == OLD
 
 
+def test_campaign_plot_redraws_its_own_folder_but_refuses_another_ones_outputs(tmp_path, ros_env):
+    existing(tmp_path / "c" / "runs.parquet")  # checked before the table is read
+    old = existing(tmp_path / "figs" / "summary.json")
+    run = subprocess.run(fwuav("campaign-plot", tmp_path / "c", "-o", tmp_path / "figs"), capture_output=True, text=True,
+                         env=ros_env, timeout=180)
+    assert run.returncode == 2 and old.read_bytes() == OLD, run.stderr
+    assert re.search(r"-o/--output .*figs: holds summary\.json from an earlier run; give another folder, " + FORCE,
+                     run.stderr), run.stderr
+
+
 def test_force_replaces_the_output_and_touches_nothing_else(tmp_path, ros_env):
     out, csv = existing(tmp_path / "out.npz"), tmp_path / "csv"
     mine = existing(csv / "mine.txt")

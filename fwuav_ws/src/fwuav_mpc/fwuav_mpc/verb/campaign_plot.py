@@ -3,13 +3,17 @@ from __future__ import annotations
 
 import argparse
 
+from fwuav_sim.verb import add_force
+
 NAME = "campaign-plot"
 HELP = "summary.json and figures of a campaign, from its runs.parquet alone"
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("table", metavar="DIR", help="a campaign directory, or a runs.parquet file")
-    parser.add_argument("-o", "--output", metavar="OUT", help="where to write (default: DIR, or the file's folder)")
+    parser.add_argument("-o", "--output", metavar="OUT", help="where to write (default: DIR, or the file's folder, "
+                                                            "whose summary and figures are redrawn)")
+    add_force(parser)
 
 
 def main(args: argparse.Namespace) -> int:
@@ -23,8 +27,15 @@ def main(args: argparse.Namespace) -> int:
         return 2
     from fwuav_mpc.studies.campaign import read_table
     from fwuav_mpc.studies.campaign_figures import FIGURES, write_outputs
+    from fwuav_sim.outputs import OutputError, check_outputs
 
     out = Path(args.output) if args.output else path.parent
+    if out.resolve() != path.parent.resolve():  # elsewhere: the one policy for existing outputs
+        try:
+            check_outputs(out, "-o/--output", ("summary.json", *FIGURES), args.force)
+        except OutputError as exc:
+            print(f"fwuav campaign-plot: {exc}", file=sys.stderr)
+            return 2
     table = read_table(path)
     if table.num_rows == 0:
         print(f"fwuav campaign-plot: {path}: the table has no runs", file=sys.stderr)
