@@ -97,6 +97,11 @@ SCENARIO.update({  # what YAML itself accepts but nobody meant (fwuav_sim.yamlfi
     "yes_as_boolean": (lambda t: fwuav("sim", "--scenario", scenario_text(
         t, "yes", lambda x: x.replace("project_to_so3: false", "project_to_so3: yes"))),
         r"yes\.yaml:\d+:\d+: 'yes' is a boolean in YAML 1\.1; write true or false", []),
+    "empty_file": (lambda t: fwuav("simulate", params_file(t, "", "empty.yaml"), "-o", t / "out.npz"),
+                   r"empty\.yaml: expected a mapping \(key: value lines\), got nothing \(an empty file or value\)",
+                   ["out.npz"]),
+    "hover_polish_unknown": (lambda t: fwuav("hover", "--polish", "nosuch", "-o", t / "o.yaml"),
+                             r"--polish nosuch: no such file or shipped scenario \(shipped: ", ["o.yaml"]),
     "octal_number": (lambda t: fwuav("simulate", scenario_text(
         t, "oct", lambda x: x.replace("substeps_per_period: 100", "substeps_per_period: 0100")), "-o", t / "out.npz"),
         r"oct\.yaml:\d+:\d+: '0100' is an octal number in YAML 1\.1 \(64\)", ["out.npz"]),

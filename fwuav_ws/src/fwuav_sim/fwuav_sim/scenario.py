@@ -47,9 +47,15 @@ class Scenario:
     text: str
 
 
+#: How a YAML value that is not a mapping reads to its writer.
+_KINDS = {type(None): "nothing (an empty file or value)", str: "text", list: "a list", int: "a number", float: "a number",
+          bool: "true/false"}
+
+
 def _mapping(value: Any, path: str, required: set[str], optional: set[str] = frozenset()) -> dict:
     if not isinstance(value, dict):
-        raise ScenarioError(f"{path}: expected a mapping, got {type(value).__name__}")
+        got = _KINDS.get(type(value), type(value).__name__)
+        raise ScenarioError(f"{path}: expected a mapping (key: value lines), got {got}")
     unknown = set(value) - required - set(optional)
     if unknown:
         raise ScenarioError(f"{path}.{sorted(unknown)[0]}: unknown key (allowed: "

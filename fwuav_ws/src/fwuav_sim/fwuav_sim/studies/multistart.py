@@ -222,7 +222,11 @@ def main(args) -> int:
         problem = HoverProblem(variant=args.variant, abdomen=args.abdomen)
         budget = budget_from(args)
         if args.polish:
-            start = vector_from(problem, load_scenario(args.polish))
+            try:
+                orbit = load_scenario(args.polish)
+            except ScenarioError as exc:
+                raise ScenarioError(f"--polish {exc}") from None
+            start = vector_from(problem, orbit)
             problem.check_start(start)
             starts, record = start[None], {"polished_from": str(args.polish)}
         else:
