@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -127,20 +128,14 @@ def test_one_worker_and_in_process_give_the_same_rows(reference, tmp_path):
 
 
 def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_path):
-    sched_file = tmp_path / "scheduler.json"
-    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
-                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
-                                   tmp_path / "scheduler.log")
+    scheduler, address = _scheduler(tmp_path)
     workers = None
     try:
-        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
         assert address.startswith("tcp://127.0.0.1:")
         workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", "--scheduler-file",
-                                      str(sched_file), "--nworkers", "2", "--nthreads", "1", "--no-dashboard",
-                                      "--host", "127.0.0.1"], tmp_path / "workers.log")
-        end = time.monotonic() + 120  # both workers registered before the campaign connects (a safety net)
-        while (tmp_path / "workers.log").read_text().count("Registered to") < 2 and time.monotonic() < end:
-            time.sleep(0.1)
+                                      str(tmp_path / "scheduler.json"), "--nworkers", "2", "--nthreads", "1",
+                                      "--no-dashboard", "--host", "127.0.0.1"], tmp_path / "workers.log")
+        _registered(tmp_path / "workers.log", 2)  # both workers before the campaign connects
         out = tmp_path / "sched"
         run = campaign([*OPEN, "--scheduler", address], out)
         assert run.returncode == 0, run.stdout + run.stderr + (tmp_path / "workers.log").read_text()
@@ -150,6 +145,128 @@ def test_external_scheduler_and_two_workers_give_the_same_table(reference, tmp_p
         if workers is not None:
             stop_group(workers)
         stop_group(scheduler)
+
+
+@pytest.mark.parametrize("bare", ["worker", "scheduler"])
+def test_a_scheduler_or_worker_without_the_project_is_refused_in_one_line_before_any_run(tmp_path, bare):
+    """One of scheduler and worker started with ./fwuav exec (the project's environment), the other
+    with the venv's dask but without it (it cannot import fwuav): the campaign names the one that
+    cannot, and the fix, in one line, exits 2, and leaves no folder behind (without the check, such a
+    scheduler fails every run with "Error during deserialization of the task graph", such a worker
+    with a ModuleNotFoundError traceback)."""
+    plain = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "AMENT_PREFIX_PATH")}
+
+    def start(role: str, args: list[str], log: Path) -> subprocess.Popen:
+        if role == bare:
+            argv, env = [sys.executable, "-m", f"distributed.cli.dask_{role}", *args], plain
+        else:
+            argv, env = [FWUAV, "exec", "--", "dask", role, *args], None
+        return subprocess.Popen(argv, env=env, cwd=tmp_path, stdout=open(log, "w"), stderr=subprocess.STDOUT,
+                                start_new_session=True)
+
+    sched_file = tmp_path / "scheduler.json"
+    scheduler = start("scheduler", ["--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file",
+                                    str(sched_file)], tmp_path / "scheduler.log")
+    workers = None
+    try:
+        address = _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
+        workers = start("worker", [address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
+                        tmp_path / "worker.log")
+        _registered(tmp_path / "worker.log")
+        out = tmp_path / "refused"
+        run = campaign([*OPEN, "--scheduler", address], out)
+    finally:
+        if workers is not None:
+            stop_group(workers)
+        stop_group(scheduler)
+    assert run.returncode == 2, run.stdout + run.stderr
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in run.stderr, run.stderr
+    who = "worker tcp://127.0.0.1:" if bare == "worker" else "the scheduler"
+    assert f"--scheduler {address}: {who}" in lines[0], lines[0]
+    assert "cannot import the project (ModuleNotFoundError: No module named 'fwuav_sim')" in lines[0], lines[0]
+    assert f"./fwuav exec -- dask {bare}" in lines[0], lines[0]
+    assert not out.exists()
+
+
+def test_a_worker_running_other_fwuav_code_is_refused(tmp_path):
+    """A worker importing a copy of the packages with one line changed (another checkout, another
+    commit) is refused, naming both code ids and where each came from."""
+    copy = tmp_path / "other"
+    for pkg in ("fwuav_sim", "fwuav_mpc"):
+        shutil.copytree(ROOT / "fwuav_ws" / "src" / pkg / pkg, copy / pkg / pkg,
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    with open(copy / "fwuav_sim" / "fwuav_sim" / "geometry.py", "a") as f:
+        f.write("# a change on another checkout\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(copy / "fwuav_sim"), str(copy / "fwuav_mpc"),
+                                                       os.environ.get("PYTHONPATH", "")]))
+    scheduler, address = _scheduler(tmp_path)
+    workers = None
+    try:
+        workers = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1",
+                                      "--no-dashboard", "--host", "127.0.0.1"], tmp_path / "worker.log", env)
+        _registered(tmp_path / "worker.log")
+        run = campaign([*OPEN, "--scheduler", address], tmp_path / "refused")
+    finally:
+        if workers is not None:
+            stop_group(workers)
+        stop_group(scheduler)
+    assert run.returncode == 2, run.stdout + run.stderr
+    assert re.search(rf"worker tcp://127\.0\.0\.1:\d+ runs other fwuav code \([0-9a-f]{{12}} at {re.escape(str(copy))}/"
+                     r"fwuav_sim, this client [0-9a-f]{12} at ", run.stderr), run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1, run.stderr
+
+
+class _FailingEngine:
+    """An engine whose every run fails on the worker (as a worker without the project would)."""
+
+    n_workers = 2
+
+    def describe(self) -> str:
+        return "a test engine"
+
+    def worker_memory_mb(self) -> dict:
+        return {}
+
+    def map_unordered(self, fn, items, key_prefix=""):
+        from fwuav_sim.engine import Done
+
+        for i, item in enumerate(items):
+            yield Done(i, item, None, f"RuntimeError: boom {i}\nsecond line")
+
+
+def test_a_campaign_whose_runs_all_fail_says_why_in_one_line_and_blocks_nothing(tmp_path, capsys):
+    from fwuav_mpc.studies.campaign import check_dir, make_config, prepare_dir, run_campaign
+
+    cfg = make_config("small", None, 5, "open-loop", "paper", 0, 0.05, 40, "boundaries")
+    out = tmp_path / "c"
+    prepare_dir(out, cfg, 3)
+    rc = run_campaign(cfg, 3, out, _FailingEngine(), "./fwuav campaign ...")
+    err = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("fwuav campaign:")]
+    assert rc == 1
+    assert err == ["fwuav campaign: all 3 runs failed, the table is empty; the first: run 0: RuntimeError: boom 0"]
+    assert not (out / "runs.parquet").exists()
+    check_dir(out, make_config("small", None, 7, "open-loop", "paper", 1, 0.05, 40, "boundaries"))  # not refused
+
+
+def _scheduler(tmp_path: Path) -> tuple[subprocess.Popen, str]:
+    """A Dask scheduler on 127.0.0.1 (a free port, tmp_path/scheduler.json) in its own group, and its address."""
+    sched_file = tmp_path / "scheduler.json"
+    scheduler = start_in_own_group([sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1",
+                                    "--port", "0", "--no-dashboard", "--scheduler-file", str(sched_file)],
+                                   tmp_path / "scheduler.log")
+    try:
+        return scheduler, _scheduler_address(sched_file, scheduler, tmp_path / "scheduler.log")
+    except BaseException:
+        stop_group(scheduler)
+        raise
+
+
+def _registered(log: Path, n: int = 1) -> None:
+    """Until ``n`` workers logging to ``log`` registered with their scheduler (a safety net of 120 s)."""
+    end = time.monotonic() + 120
+    while log.read_text().count("Registered to") < n and time.monotonic() < end:
+        time.sleep(0.1)
 
 
 def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
@@ -294,6 +411,8 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     back = CampaignConfig.from_json(old)
     assert (back.weighting, back.mpc_solver) == ("paper", NOT_RECORDED)
     (tmp_path / CONFIG).write_text(json.dumps({"config": old}))
+    (tmp_path / "parts").mkdir()  # one finished run: the folder holds a run to keep (an empty one may be taken over)
+    (tmp_path / "parts" / "run-0.parquet").write_bytes(b"")
     for weighting in ("boundaries", "paper"):
         with pytest.raises(CampaignError, match="weighting = 'paper'" if weighting == "boundaries" else "mpc_solver"):
             check_dir(tmp_path, make_config("small", periods=3, weighting=weighting))

@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
+from fwuav_sim import yamlfile
 from fwuav_sim.model.kinematics import DELTA_RATES, AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
 from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.params import ParameterError
@@ -53,9 +53,15 @@ class Scenario:
     delta_rates: str = DELTA_RATES[0]  #: whether the joint motion carries dDelta/dt (docs/model.md §3.3)
 
 
+#: How a YAML value that is not a mapping reads to its writer.
+_KINDS = {type(None): "nothing (an empty file or value)", str: "text", list: "a list", int: "a number", float: "a number",
+          bool: "true/false"}
+
+
 def _mapping(value: Any, path: str, required: set[str], optional: set[str] = frozenset()) -> dict:
     if not isinstance(value, dict):
-        raise ScenarioError(f"{path}: expected a mapping, got {type(value).__name__}")
+        got = _KINDS.get(type(value), type(value).__name__)
+        raise ScenarioError(f"{path}: expected a mapping (key: value lines), got {got}")
     unknown = set(value) - required - set(optional)
     if unknown:
         raise ScenarioError(f"{path}.{sorted(unknown)[0]}: unknown key (allowed: "
@@ -140,12 +146,13 @@ def _delta(value: Any, path: str, T: float, rates: str) -> DeltaSchedule:
     return DeltaSchedule(knots=knots, t0_s=0.0, dt_s=T / n_s, rates=rates)
 
 
-def parse_scenario(text: str, source: str = "scenario") -> Scenario:
-    """Validate a scenario document; raises ScenarioError naming the key on any problem."""
+def parse_scenario(text: str, source: str = "scenario", file: str | None = None) -> Scenario:
+    """Validate a scenario document; raises ScenarioError naming the key on any problem (a YAML
+    problem as ``FILE:LINE:COLUMN: why``, fwuav_sim.yamlfile)."""
     try:
-        doc = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"{source}: not valid YAML: {exc}") from None
+        doc = yamlfile.load(text, file or source)
+    except yamlfile.YamlFileError as exc:
+        raise ScenarioError(str(exc)) from None
     doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta", "orbit"})
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
@@ -209,7 +216,12 @@ def resolve(name_or_path: str) -> Path:
                       *_installed_candidates(name_or_path)):
         if candidate.exists():
             return candidate
-    raise ScenarioError(f"{name_or_path}: no such file or shipped scenario")
+    raise ScenarioError(f"{name_or_path}: no such file or shipped scenario (shipped: {', '.join(shipped_names())})")
+
+
+def shipped_names() -> list[str]:
+    """The names of the scenarios and orbits shipped in the package's scenarios/ (without .yaml)."""
+    return sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
 
 def _installed_candidates(name: str) -> list[Path]:
@@ -246,7 +258,7 @@ def read_text(path: Path) -> str:
 
 def load_scenario(name_or_path: str) -> Scenario:
     path = resolve(name_or_path)
-    return parse_scenario(read_text(path), source=path.name)
+    return parse_scenario(read_text(path), source=path.name, file=str(path))
 
 
 def reference_of(scenario: Scenario) -> str:

@@ -168,7 +168,8 @@ class Boundary(NamedTuple):
 
 class Command(NamedTuple):
     """A controller's answer for one period: the knots (6, n_s + 1) [rad] and what it reports in
-    /fwuav/controller_status (cost, cost at Delta = 0, iterations, success, message)."""
+    /fwuav/controller_status (cost, cost at Delta = 0, iterations, success, message); ``horizon``:
+    what it planned beyond this period, for the log line (the MPC: "horizon of 2 periods: 0.175 rad")."""
 
     delta: np.ndarray
     cost: float = math.nan
@@ -176,6 +177,7 @@ class Command(NamedTuple):
     iterations: int = 0
     success: bool = True
     message: str = "ok"
+    horizon: str = ""
 
 
 class Controller(ABC):
@@ -226,8 +228,9 @@ class MpcController(Controller):
         r = self.solver.solve(boundary.state, boundary.t_s, z_init)
         self.z = r.z
         message = f"{r.message}; {r.jacobians} Jacobians, {r.rollouts} rollouts"
+        horizon = f"horizon of {self.problem.horizon_periods} periods: {np.abs(r.z).max():.3f} rad"
         return Command(first_period_knots(self.problem, r.z), r.cost, r.cost_at_zero, r.iterations, r.success,
-                       message)
+                       message, horizon)
 
 
 def _one_line(exc: BaseException) -> str:

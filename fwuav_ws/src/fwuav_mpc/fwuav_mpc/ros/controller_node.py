@@ -111,6 +111,10 @@ class ControllerNode(Node):
         self.spec = v["controller"]
         self.setup = setup_of(v)
         try:
+            self.setup.orbit  # noqa: B018 (loaded here, so that a bad reference names its parameter)
+        except ScenarioError as exc:
+            raise ScenarioError(f"reference: {exc}") from None
+        try:
             self.controller = make_controller(self.spec, self.setup, **options_of(v))
             if self.spec not in BUILT_IN:  # a user's class: refused at start if its first answer is not valid
                 compute_checked(self.controller, self.setup.boundary(0, 0.0, self.setup.orbit.state0), self.spec)
@@ -195,8 +199,9 @@ class ControllerNode(Node):
                                                                     cmd.cost_at_zero, cmd.success, why))
         self.schedule.sent(period, cmd.delta)
         cost = f"J {cmd.cost_at_zero:.4g} -> {cmd.cost:.4g} " if np.isfinite(cmd.cost) else ""
+        horizon = f" ({cmd.horizon})" if cmd.horizon else ""
         print(f"period {period}: {cost}in {wall:.2f} s, {cmd.iterations} iterations, max|Delta| "
-              f"{np.abs(cmd.delta).max():.3f} rad (applied period), {'ok' if cmd.success else 'FALLBACK'}: {why}",
+              f"{np.abs(cmd.delta).max():.3f} rad applied{horizon}, {'ok' if cmd.success else 'FALLBACK'}: {why}",
               flush=True)
 
     def run(self, stop) -> int:
