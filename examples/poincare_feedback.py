@@ -2,7 +2,7 @@
 
 At each period boundary u = -K dx, with dx the boundary's tangent error (x, log R, x_dot, Omega
 against the orbit) and K = (B^T W^2 B + lam I)^-1 B^T W^2 A the one-period least-squares gain of
-the map's Jacobians A, B (central differences of the batched model, computed once and cached).
+the map's Jacobians A, B (central differences of the batched model, computed once per process).
 Its cost per period is one 54 x 12 product. Run it (docs/controllers.md):
 
     ./fwuav demo --controller examples/poincare_feedback.py:PoincareFeedback

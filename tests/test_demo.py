@@ -31,8 +31,7 @@ def boundary_errors(msg, variant: str) -> tuple[float, np.ndarray]:
     against X_d at a period boundary: the reference orbit's initial state (the orbit is periodic)."""
     from scipy.spatial.transform import Rotation
 
-    from fwuav_mpc.control.problem import REFERENCE
-    from fwuav_sim.scenario import load_scenario
+    from fwuav_sim.scenario import REFERENCE, load_scenario
 
     d = load_scenario(REFERENCE[variant]).state0
     vec = lambda v: np.array([v.x, v.y, v.z])  # noqa: E731

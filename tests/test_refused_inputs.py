@@ -146,7 +146,7 @@ NODE_PARAMETERS = {
                           r"lockstep: must be true or false, got 'maybe'", []),
     "string_given_a_number": (lambda t: node(SIM, "-p", "scenario:=5"), r"scenario: must be a string, got 5", []),
     "unknown_parameter": (lambda t: node(SIM, "-p", "perods:=3"),
-                          r"perods: no such parameter of fwuav_sim \(its parameters: scenario, variant, ", []),
+                          r"perods: no such parameter of fwuav_sim \(its parameters: scenario, reference, variant, ", []),
     "malformed_override": (lambda t: node(SIM, "-p", "periods"), r"-p periods: expected -p name:=value", []),
     "sim_verb_periods_negative": (lambda t: fwuav("sim", "--periods", -1),
                                   r"periods: must be an integer in \[0, 10000000\], got -1", []),

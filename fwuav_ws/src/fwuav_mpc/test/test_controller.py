@@ -170,15 +170,16 @@ def test_the_gain_minimizes_the_one_period_least_squares(jac):
     assert np.linalg.norm(grad) < 1e-9 * np.linalg.norm(2 * B.T @ (W2 * (A @ dx)))
 
 
-def test_the_example_stabilises_the_paper_closed_loop_offline(tmp_path, monkeypatch):
+def test_the_example_stabilises_the_paper_closed_loop_offline():
     """(a) offline: the example's linear feedback brings the paper's initial state below the published
-    MPC's 3T error (0.0231) and keeps decreasing; its gain is cached and read back the same."""
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    MPC's 3T error (0.0231) and keeps decreasing; a second controller on the same setup reuses the
+    Jacobians (computed once) and flies the same bits."""
     setup = ControlSetup()
-    first = fly(make_controller(EXAMPLE, setup), 6)
-    assert list((tmp_path / "fwuav").glob("poincare-*.npz"))
-    again = fly(make_controller(EXAMPLE, setup), 6)
-    assert first.errors == again.errors
+    first_controller = make_controller(EXAMPLE, setup)
+    first = fly(first_controller, 6)
+    second_controller = make_controller(EXAMPLE, ControlSetup(variant=""))  # the same plant, named otherwise
+    again = fly(second_controller, 6)
+    assert first.errors == again.errors and np.array_equal(first_controller.K, second_controller.K)
     e = first.errors
     assert first.status is None and e[3] < 0.0231 and all(b < a for a, b in zip(e, e[1:])), e
 

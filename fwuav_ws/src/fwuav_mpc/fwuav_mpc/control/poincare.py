@@ -9,10 +9,6 @@ interior knot values of one period's Delta [rad], in the order of ControlSetup.k
 """
 from __future__ import annotations
 
-import hashlib
-import os
-from pathlib import Path
-
 import numpy as np
 
 from fwuav_sim.model.kinematics import N_DELTA, FlappingKinematics
@@ -71,29 +67,18 @@ def jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:
     return J[:, :12], J[:, 12:]
 
 
-def _cache_path(setup: ControlSetup) -> Path:
-    key = repr((setup.reference, setup.variant, setup.substeps_per_period, setup.n_s, setup.sixth_control, setup.rates,
-                STATE_STEP, INPUT_STEP, setup.orbit.text))
-    root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fwuav"
-    return root / f"poincare-{hashlib.sha256(key.encode()).hexdigest()[:16]}.npz"
+_JACOBIANS: dict = {}
 
 
 def cached_jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:
-    """``jacobians(setup)``, computed once per setup and kept in $XDG_CACHE_HOME/fwuav (~/.cache)."""
-    path = _cache_path(setup)
-    try:
-        with np.load(path) as f:
-            return f["A"], f["B"]
-    except (OSError, KeyError, ValueError):
-        A, B = jacobians(setup)
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp.npz")
-            np.savez(tmp, A=A, B=B)
-            tmp.replace(path)
-        except OSError:
-            pass  # a read-only home: compute again next time
-        return A, B
+    """``jacobians(setup)``, computed once per setup and process (one batch, ~0.2 s) and kept in
+    memory: every controller of the process built on the same setup shares them. Not kept on disk, so
+    they always come from the kernel this process runs (docs/flight-model.md, bit for bit)."""
+    key = (setup.reference, setup.orbit.model.aero.variant, setup.substeps_per_period, setup.n_s,
+           setup.sixth_control, setup.rates, STATE_STEP, INPUT_STEP)
+    if key not in _JACOBIANS:
+        _JACOBIANS[key] = jacobians(setup)
+    return _JACOBIANS[key]
 
 
 def least_squares_gain(A: np.ndarray, B: np.ndarray, lam: float = 1.0,
