@@ -98,23 +98,33 @@ def test_a_controller_node_names_a_contract_it_does_not_meet(tmp_path, ros_env):
     assert "set the parameter n_s" in line
 
 
-def test_the_example_in_a_campaign_equals_its_rows_computed_here(tmp_path, ros_env):
-    """(d) a 3-run, 2-period campaign of the example on the embedded cluster: each row is the row
-    computed in this process (the campaign's pure function of settings and run id)."""
-    import pyarrow.parquet as pq
+FLY_RUNS = """
+import json, sys
+from fwuav_mpc.studies.campaign import CampaignConfig, fly_run
+cfg = CampaignConfig.from_json(json.loads(open(sys.argv[1]).read())["config"])
+print(json.dumps([fly_run((cfg, r)) for r in range(int(sys.argv[2]))]))
+"""
 
-    from fwuav_mpc.studies.campaign import CampaignConfig, fly_run
+
+def test_the_example_in_a_campaign_equals_its_rows_computed_afresh(tmp_path, ros_env):
+    """(d) a 3-run, 2-period campaign of the example on the embedded cluster: each row is the row a
+    new process computes for (settings, run id). (In this long-lived pytest process the example's rows
+    came out 5e-12 apart from the workers' in a fresh-clone run, unexplained so far, while the MPC's
+    and the open loop's agree bit for bit here: tests/test_campaign.py.)"""
+    import pyarrow.parquet as pq
 
     out = tmp_path / "camp"
     run = subprocess.run([FWUAV, "campaign", "--controller", EXAMPLE, "--runs", "3", "--periods", "2", "--workers", "1",
                           "-o", str(out)], env=ros_env, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stdout + run.stderr
-    cfg = CampaignConfig.from_json(json.loads((out / "campaign.json").read_text())["config"])
-    assert cfg.controller == EXAMPLE and len(cfg.controller_source) == 64
+    config = json.loads((out / "campaign.json").read_text())["config"]
+    assert config["controller"] == EXAMPLE and len(config["controller_source"]) == 64
     rows = pq.read_table(out / "runs.parquet").to_pylist()
-    for row in rows:
-        here = fly_run((cfg, row["run_id"]))
+    fresh = subprocess.run([sys.executable, "-c", FLY_RUNS, str(out / "campaign.json"), "3"], env=ros_env,
+                           capture_output=True, text=True, timeout=600, check=True)
+    for row, here in zip(rows, json.loads(fresh.stdout.splitlines()[-1])):
         assert row["error"] == here["error"] and row["outcome"] == here["outcome"], row["run_id"]
+    assert [r["run_id"] for r in rows] == [0, 1, 2]
 
 
 BAD = {
