@@ -23,7 +23,8 @@ EXAMPLE = f"{ROOT / 'examples' / 'poincare_feedback.py'}:PoincareFeedback"
 @pytest.fixture(scope="module")
 def offline():
     """(a): the example flown offline, the errors at the boundaries of 3 periods."""
-    from fwuav_mpc.control.controller import ControlSetup, make_controller
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.registry import make_controller
     from fwuav_mpc.control.loop import fly
 
     return fly(make_controller(EXAMPLE, ControlSetup()), 3).errors

@@ -54,7 +54,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     summary = _strict((out / "summary.json").read_text())
     b = summary["boundaries"]
     assert [x["period"] for x in b] == [0, 1]
-    # At every period boundary, the summary's error and the MPC node's TrackingError message are
+    # At every period boundary, the summary's error and the simulator's TrackingError message are
     # the error of the recorded body state against the reference orbit's initial state, computed
     # here from their parts (boundary_errors): every boundary must be recorded.
     from fwuav_sim.bag import decoded
@@ -62,7 +62,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
 
     err = {(m.period_index, m.substep_index): m for _, m in decoded(out / "bag", {topic("tracking_error")})}
     body = {(m.period_index, m.substep_index): m for _, m in decoded(out / "bag", {topic("body_state")})}
-    assert len(err) >= 100  # one per sample the MPC node received
+    assert set(err) == set(body)  # the simulator publishes one per body state
     for x in b:
         p = x["period"]
         assert (p, 0) in body and (p, 0) in err, f"boundary {p} not recorded"

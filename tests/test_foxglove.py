@@ -27,9 +27,9 @@ from fwuav_sim.scenario import resolve
 ROOT = Path(__file__).resolve().parent.parent
 JS = Path(__file__).resolve().parent / "foxglove"
 S = 100  # substeps per period
-TOPICS = {"/clock", "/fwuav/simulator_info", "/fwuav/body_state", "/fwuav/odometry", "/fwuav/wing_state", "/fwuav/diagnostics",
-          "/fwuav/markers"}
-CLOSED_LOOP = TOPICS | {"/fwuav/command", "/fwuav/controller_status", "/fwuav/tracking_error"}
+TOPICS = {"/clock", "/fwuav/simulator_info", "/fwuav/body_state", "/fwuav/boundary_state", "/fwuav/odometry",
+          "/fwuav/wing_state", "/fwuav/diagnostics", "/fwuav/markers", "/fwuav/tracking_error"}
+CLOSED_LOOP = TOPICS | {"/fwuav/command", "/fwuav/controller_status"}
 
 
 @pytest.fixture(scope="session")
@@ -116,6 +116,8 @@ def test_recorded_bag_opens_in_foxglove(node, recorded):
     assert result["reader"] == "indexed"
     assert_opens_in_foxglove(result, recorded, TOPICS)
     assert result["topics"]["/fwuav/body_state"]["count"] == 2 * S + 1
+    assert result["topics"]["/fwuav/tracking_error"]["count"] == 2 * S + 1  # the simulator's, every sample
+    assert result["topics"]["/fwuav/boundary_state"]["count"] == 3  # the boundaries of periods 0, 1, 2
 
 
 def test_old_section_labels_are_rejected_by_foxglove(node, recorded, tmp_path):

@@ -1,8 +1,9 @@
 """A stand-in simulator that does not fly the commands: publishes the boundary of period 0 (the
 hover orbit's initial state), waits for the MPC's commands for periods 0 and 1 (an MPC one period
 ahead sends both), then publishes the boundary of period 1 as the same initial state, which is not
-where period 0's command takes the body, and stays until the MPC node's tracking error of that
-boundary arrives (the node has it). Prints "commanded P" per command and "boundary 1 sent".
+where period 0's command takes the body, and stays, serving it, until interrupted (the test reads the
+node's verdict on boundary 1 first). Prints "commanded P" per command and "boundary 1 sent".
+It publishes the boundaries on /fwuav/boundary_state, where a controller node reads them.
 
 usage: stand_in_plant.py
 """
@@ -12,6 +13,7 @@ import sys
 import time
 
 import rclpy
+from rclpy.executors import ExternalShutdownException
 from rclpy.qos import QoSProfile
 
 from fwuav_msgs.msg import BodyState
@@ -34,8 +36,8 @@ def main() -> int:
     T, S = float(orbit.kinematics.T), orbit.substeps_per_period
     rclpy.init()
     node = rclpy.create_node("stand_in_plant")
-    topic, msg_type = ros_io.TOPICS["body_state"]
-    pub = node.create_publisher(msg_type, topic, ros_io.QOS["body_state"])
+    topic, msg_type = ros_io.TOPICS["boundary_state"]
+    pub = node.create_publisher(msg_type, topic, ros_io.QOS["boundary_state"])
     commanded: set[int] = set()
 
     def on_command(msg) -> None:
@@ -47,10 +49,6 @@ def main() -> int:
     q = ros_io.QOS["command"]  # its reliability and durability, but every command kept, not the last only
     node.create_subscription(c_type, c_topic, on_command,
                              QoSProfile(depth=10, reliability=q.reliability, durability=q.durability))
-    errors: set[tuple[int, int]] = set()  # (period, substep) of each tracking error the MPC node published
-    e_topic, e_type = ros_io.TOPICS["tracking_error"]
-    node.create_subscription(e_type, e_topic, lambda msg: errors.add((msg.period_index, msg.substep_index)),
-                             ros_io.QOS["tracking_error"])
     deadline = time.monotonic() + 120  # a safety net: every wait below is for a message
     while time.monotonic() < deadline and pub.get_subscription_count() < 1:
         rclpy.spin_once(node, timeout_sec=0.05)
@@ -59,10 +57,13 @@ def main() -> int:
         rclpy.spin_once(node, timeout_sec=0.05)
     pub.publish(boundary(1, T, orbit.state0, S))
     print("boundary 1 sent", flush=True)
-    while time.monotonic() < deadline and (1, 0) not in errors:  # the MPC node has boundary 1
-        rclpy.spin_once(node, timeout_sec=0.05)
+    try:
+        while time.monotonic() < deadline:  # until the test, which has the node's verdict, interrupts
+            rclpy.spin_once(node, timeout_sec=0.05)
+    except (KeyboardInterrupt, ExternalShutdownException):  # SIGINT: rclpy's handler or Python's
+        pass
     node.destroy_node()
-    rclpy.shutdown()
+    rclpy.try_shutdown()
     return 0 if {0, 1} <= commanded else 1
 
 

@@ -5,10 +5,10 @@
 # A -p name:=value (or a ./fwuav option) after the file wins; decimal parameters also take
 # whole numbers (20 = 20.0). An unknown name, a wrong type or a value out of range stops the
 # node with exit status 2 and a message naming the parameter and what it accepts.
-# The MPC's own settings (horizon_periods and below) apply to controller mpc only.
+# The MPC's own settings (horizon_periods to seed) apply to controller mpc only, the rt_* ones to rt-mpc only.
 fwuav_controller:
   ros__parameters:
-    # the controller: mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
+    # the controller: mpc | rt-mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
     controller: mpc
     # hover-orbit scenario: reference X_d and hover kinematics (a string)
     reference: hover_abdomen
@@ -26,6 +26,8 @@ fwuav_controller:
     periods: 0
     # answer one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
     ahead: false
+    # threads of the compiled flight model in this process; 0: numba's default (one per core); 1 leaves the other cores to the simulator and the recorder in a free-running loop (an integer in [0, 256])
+    kernel_threads: 0
     # prediction horizon [periods] (an integer in [1, 10])
     horizon_periods: 2
     # MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node sixth_control:=psi_m); docs/model.md §8 (a string)
@@ -46,3 +48,9 @@ fwuav_controller:
     extra_starts: 2
     # seed of the perturbed starts (with the period index) (an integer in [0, 2147483647])
     seed: 0
+    # work budget: Gauss-Newton steps per period at most (a solve flies at most 3 + 3 x this one-period rollouts) (an integer in [0, 100])
+    rt_iterations: 3
+    # weight of ||Delta||^2 in the one-period cost [1/rad^2] (a number in [1e-06, 100])
+    rt_lam: 0.03
+    # first Jacobian of a solve: orbit (the map's at the orbit, no rollouts) | difference (forward differences, 12 rollouts more) (a string)
+    rt_jacobian: orbit

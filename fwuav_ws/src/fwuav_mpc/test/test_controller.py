@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fwuav_mpc.control.controller import (BUILT_IN, Command, ControllerError, ControlSetup, MpcController, OpenLoop,
-                                          checked, dry_run, load_controller, make_controller)
+from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup, MpcController, OpenLoop, checked
+from fwuav_mpc.control.registry import BUILT_IN, dry_run, load_controller, make_controller
 from fwuav_mpc.control.loop import fly
 from fwuav_mpc.control import poincare
 from fwuav_mpc.control.solver import SolverOptions
@@ -58,7 +58,7 @@ def test_what_does_not_load_is_refused_in_one_line(tmp_path, body, spec_tail, me
 
 
 def test_a_name_that_is_neither_built_in_nor_a_path_is_refused():
-    with pytest.raises(ControllerError, match=r"'pid': expected one of mpc, open-loop, MODULE:CLASS"):
+    with pytest.raises(ControllerError, match=r"'pid': expected one of mpc, open-loop, rt-mpc, MODULE:CLASS"):
         load_controller("pid")
     with pytest.raises(ControllerError, match=r"nosuchmodule:C: cannot import nosuchmodule \(ModuleNotFoundError"):
         load_controller("nosuchmodule:C")

@@ -20,8 +20,7 @@ from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import make_model
 from fwuav_sim.scenario import load_scenario
 
-from fwuav_mpc.control.problem import W_X
-from fwuav_mpc.control.tracking import reference_rows
+from fwuav_sim.tracking import W_X, reference_rows
 from fwuav_mpc.studies.fig4_replay import (KNOT_INTERVALS, SAMPLES_PER_PERIOD, ReplayError, load_authors_run,
                                            period_knots, replay)
 from fwuav_mpc.verb import fig4_replay as verb

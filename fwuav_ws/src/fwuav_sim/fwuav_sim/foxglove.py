@@ -6,7 +6,7 @@ JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globa
 - 3D: the butterfly (``/fwuav/markers``, a MarkerArray per period) in the inertial frame
   ``fwuav_ned``, with a grid in that frame;
 - Plot: position error x - x_d [m] in ``fwuav_ned`` against the MPC's reference orbit
-  (``/fwuav/tracking_error.position_error``, published by the MPC node for every sample);
+  (``/fwuav/tracking_error.position_error``, published by the simulator for every sample);
 - Plot: attitude error log(R_d^T R) [rad] as roll, pitch, yaw (``/fwuav/tracking_error.attitude_error``)
   and the weighted error;
 - Plot: the MPC's predicted horizon cost J (a weighted tracking error over the horizon) and

@@ -4,8 +4,10 @@ The ROS adapters (``ros/messages.py``) turn these into message classes and ``QoS
 no-ROS readers of a bag (figures, demo summary, benchmarks, Foxglove layout) use the names from here.
 
 QoS (see docs/nodes.md, "Topics and QoS"):
-- state streams (body state, odometry, wing state, diagnostics, tracking error, /clock): reliable, volatile,
-  keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind loses nothing;
+- state streams (body state, boundary state, odometry, wing state, diagnostics, tracking error, /clock):
+  reliable, volatile, keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind
+  loses nothing. The boundary state is the body state at each period boundary only (substep 0), what a
+  controller needs: one message per period instead of every substep (docs/nodes.md);
 - command, controller status, markers, simulator info: reliable, transient-local, keep-last 1, so
   no command is lost in the lock-step exchange (one command in flight per period) and a late joiner
   receives the last one (a controller started after the simulator still gets its contract). A
@@ -29,6 +31,7 @@ class Qos(NamedTuple):
 
 TOPICS: dict[str, Topic] = {
     "body_state": Topic("fwuav/body_state", "fwuav_msgs/msg/BodyState"),
+    "boundary_state": Topic("fwuav/boundary_state", "fwuav_msgs/msg/BodyState"),
     "odometry": Topic("fwuav/odometry", "nav_msgs/msg/Odometry"),
     "wing_state": Topic("fwuav/wing_state", "fwuav_msgs/msg/WingState"),
     "diagnostics": Topic("fwuav/diagnostics", "fwuav_msgs/msg/Diagnostics"),

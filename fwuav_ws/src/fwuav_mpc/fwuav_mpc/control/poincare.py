@@ -17,7 +17,7 @@ from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 
 from fwuav_mpc.control.controller import ControlSetup
-from fwuav_mpc.control.tracking import rotation_vector
+from fwuav_sim.tracking import rotation_vector
 
 #: The weights of the tangent coordinates that match the weighted error ||W_x o (X - X_d)|| to first
 #: order: 15 on x, 1.5 sqrt(2) on log R (||R - R_d||_F = sqrt(2) |log(R_d^T R)| for small errors),
@@ -41,17 +41,26 @@ def perturbed(setup: ControlSetup, dx: np.ndarray) -> BodyState:
     return BodyState(ref.x + dx[:, 0:3], ref.R @ expm_so3(dx[:, 3:6]), ref.x_dot + dx[:, 6:9], ref.Omega + dx[:, 9:12])
 
 
+def next_boundary(setup: ControlSetup, state: BodyState, t0_s: float, u: np.ndarray) -> np.ndarray:
+    """Tangent coordinates (B, 12) of the boundary after one period flown by the full model from
+    ``state`` (batch 1 or B) at t0_s [s] with the interior knots u (B, 6 (n_s - 1)) [rad]; NaN rows
+    where a flight left the envelope."""
+    u = np.atleast_2d(u)
+    B = u.shape[0]
+    orbit = setup.orbit
+    if state.batch != B:
+        state = BodyState(*(np.repeat(a, B, axis=0) for a in state))
+    knots = np.stack([setup.knots_from_interior(ui) for ui in u])
+    kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
+    traj = simulate(orbit.model, kin, state, 1, setup.substeps_per_period, delta=setup.schedule(knots, t0_s),
+                    t0_s=t0_s, envelope=orbit.envelope)
+    return tangent_error(setup, traj.state_at(setup.substeps_per_period))
+
+
 def one_period(setup: ControlSetup, dx: np.ndarray, u: np.ndarray) -> np.ndarray:
     """The map itself for a batch: dx (B, 12), u (B, 6 (n_s - 1)) -> tangent coordinates (B, 12) of
     the next boundary (NaN where a flight left the envelope)."""
-    B = dx.shape[0]
-    orbit = setup.orbit
-    knots = np.stack([setup.knots_from_interior(ui) for ui in u])
-    delta = setup.schedule(knots, 0.0)
-    kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
-    traj = simulate(orbit.model, kin, perturbed(setup, dx), 1, setup.substeps_per_period, delta=delta,
-                    envelope=orbit.envelope)
-    return tangent_error(setup, traj.state_at(setup.substeps_per_period))
+    return next_boundary(setup, perturbed(setup, dx), 0.0, u)
 
 
 def jacobians(setup: ControlSetup) -> tuple[np.ndarray, np.ndarray]:

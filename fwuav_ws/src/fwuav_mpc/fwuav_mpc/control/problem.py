@@ -31,9 +31,8 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.scenario import Scenario
+from fwuav_sim.tracking import W_X
 
-#: Published state weights (docs/model.md §8): x, R (column-major), x_dot, Omega.
-W_X = np.r_[np.full(3, 15.0), np.full(9, 1.5), np.full(3, 5.0), np.ones(3)]
 
 #: formulation -> (what the sixth control acts on, |Delta| bound [rad], per-interval change limit [rad]
 #: or None); docs/model.md §8.

@@ -1,10 +1,10 @@
 """``ros2 run fwuav_mpc controller_node --ros-args -p controller:=SPEC`` (``mpc_node``: the same node
 with the MPC): any controller of the interface (control/controller.py) as a node.
 
-Wiring only: at each period boundary of the body state (substep 0) it asks the controller for that
-period's Delta (``compute``), publishes it as a WingKinematicsCommand and a ControllerStatus, and for
-every body state it receives a TrackingError against the reference orbit, so that the recorder,
-the Foxglove layout and the demo's analysis work for every controller. A controller that raises or
+Wiring only: at each period boundary (/fwuav/boundary_state, one message per period: the simulator
+publishes the body state of every substep too, and its tracking error, which a controller does not
+need) it asks the controller for that period's Delta (``compute``) and publishes it as a
+WingKinematicsCommand and a ControllerStatus. A controller that raises or
 returns an invalid schedule is answered with Delta = 0 and says so in the status (success false).
 The status message ends with the compute time as a multiple of the flapping period ("compute 0.9 s
 = 10.6 T"). Prints one line per period: ``period P: ...``.
@@ -25,6 +25,7 @@ import sys
 import time
 from dataclasses import replace
 
+import numba
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -36,16 +37,16 @@ from fwuav_sim.model.state import BodyState
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError
 
-from fwuav_mpc.control.controller import (BUILT_IN, Command, ControllerError, ControlSetup, compute_checked,
-                                          make_controller)
+from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup, compute_checked
+from fwuav_mpc.control.realtime import RealTimeOptions
+from fwuav_mpc.control.registry import BUILT_IN, make_controller
 from fwuav_mpc.control.problem import FORMULATIONS
 from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
 from fwuav_mpc.control.solver import SolverOptions
-from fwuav_mpc.control.tracking import tracking_error
 
 #: The controller's setup (ControlSetup) and the node's own behaviour: every controller.
 COMMON = [
-    Param("controller", "mpc", "the controller: mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
+    Param("controller", "mpc", "the controller: mpc | rt-mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
           "(docs/controllers.md)"),
     Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
     Param("variant", "", "aerodynamic variant of the plant (paper | consistent); empty: the reference's"),
@@ -60,6 +61,16 @@ COMMON = [
     Param("ahead", False, "answer one period ahead, from the next boundary state predicted with the command "
           "sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each "
           "command before its period starts; docs/model.md §8.3"),
+    Param("kernel_threads", 0, "threads of the compiled flight model in this process; 0: numba's default (one per "
+          "core); 1 leaves the other cores to the simulator and the recorder in a free-running loop", (0, 256)),
+]
+#: The real-time MPC's settings (controller rt-mpc only; control/realtime.py, docs/mpc.md).
+RT_MPC = [
+    Param("rt_iterations", 3, "work budget: Gauss-Newton steps per period at most (a solve flies at most 3 + 3 x "
+          "this one-period rollouts)", (0, 100)),
+    Param("rt_lam", 0.03, "weight of ||Delta||^2 in the one-period cost [1/rad^2]", (1e-6, 100.0)),
+    Param("rt_jacobian", "orbit", "first Jacobian of a solve: orbit (the map's at the orbit, no rollouts) | "
+          "difference (forward differences, 12 rollouts more)"),
 ]
 #: The MPC's own settings (controller mpc only; the other controllers ignore them).
 MPC = [
@@ -80,7 +91,7 @@ MPC = [
           (0, 100)),
     Param("seed", 0, "seed of the perturbed starts (with the period index)", (0, 2**31 - 1)),
 ]
-PARAMS = COMMON + MPC
+PARAMS = COMMON + MPC + RT_MPC
 #: The simulator contract's fields (SimulatorInfo) that must equal this node's setup.
 CONTRACT = ("reference", "variant", "substeps_per_period", "n_s", "sixth_control", "delta_rates")
 
@@ -93,7 +104,10 @@ def setup_of(v: dict) -> ControlSetup:
 
 
 def options_of(v: dict) -> dict:
-    """The constructor options of the controller named by the parameters (the MPC's settings)."""
+    """The constructor options of the controller named by the parameters (the MPC's or the real-time MPC's
+    settings; none for any other controller)."""
+    if v["controller"] == "rt-mpc":
+        return {"options": RealTimeOptions(iterations=v["rt_iterations"], lam=v["rt_lam"], jacobian=v["rt_jacobian"])}
     if v["controller"] != "mpc":
         return {}
     return {"formulation": v["formulation"], "weighting": v["weighting"], "horizon_periods": v["horizon_periods"],
@@ -109,6 +123,8 @@ class ControllerNode(Node):
         table = [replace(p, default=default_controller) if p.name == "controller" else p for p in PARAMS]
         v = node_runtime.declare(self, table)
         self.spec = v["controller"]
+        if v["kernel_threads"]:
+            numba.set_num_threads(min(v["kernel_threads"], numba.config.NUMBA_NUM_THREADS))
         self.setup = setup_of(v)
         try:
             self.setup.orbit  # noqa: B018 (loaded here, so that a bad reference names its parameter)
@@ -125,13 +141,12 @@ class ControllerNode(Node):
             raise ParameterError(f"controller: {self.spec}: compute raised {type(exc).__name__}: {exc}") from None
         self.label = "mpc" if self.spec == "mpc" else "controller"
         self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead"])
-        topic, msg_type = ros_io.TOPICS["body_state"]
-        self.create_subscription(msg_type, topic, self._on_state, ros_io.QOS["body_state"])
+        topic, msg_type = ros_io.TOPICS["boundary_state"]  # one message per period, not every substep
+        self.create_subscription(msg_type, topic, self._on_boundary, ros_io.QOS["boundary_state"])
         topic, msg_type = ros_io.TOPICS["simulator_info"]
         self.create_subscription(msg_type, topic, self._on_info, ros_io.QOS["simulator_info"])
         self.pub = {key: self.create_publisher(ros_io.TOPICS[key][1], ros_io.TOPICS[key][0], ros_io.QOS[key])
-                    for key in ("command", "controller_status", "tracking_error")}
-        self.X_ref: dict[int, np.ndarray] = {self.setup.substeps_per_period: self.setup.X_ref}
+                    for key in ("command", "controller_status")}
         self.gaps: dict[int, float] = {}  #: period -> weighted distance of its boundary to its prediction
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
@@ -150,15 +165,13 @@ class ControllerNode(Node):
             print(f"{self.label}: the simulator's period is {msg.period_s!r} s, the reference's {self.setup.T_s!r} s: "
                   f"its knot times will be refused", flush=True)
 
-    def _on_state(self, msg) -> None:
+    def _on_boundary(self, msg) -> None:
         state = ros_io.body_state_from_message(msg)
-        self.publish_tracking_error(msg, state)
-        if msg.substep_index == 0:
-            gap = self.schedule.on_boundary(msg.period_index, msg.time_s, state)
-            if gap is not None:
-                self.gaps[msg.period_index] = gap
-                print(f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
-                      + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
+        gap = self.schedule.on_boundary(msg.period_index, msg.time_s, state)
+        if gap is not None:
+            self.gaps[msg.period_index] = gap
+            print(f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
+                  + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
 
     def _why_off(self, period: int) -> str:
         if period not in self.schedule.commands:
@@ -167,15 +180,6 @@ class ControllerNode(Node):
         return (f": period {period} was not flown with the command sent for it (it came late: a computation took "
                 f"longer than T / real-time factor; or the simulator refused it, see its log) or the simulator's "
                 f"model differs from the controller's setup")
-
-    def publish_tracking_error(self, msg, s: BodyState) -> None:
-        """The error of this body state (msg, as ``s``) against the reference orbit (tracking.tracking_error)."""
-        S = int(msg.substeps_per_period) or self.setup.substeps_per_period
-        if S not in self.X_ref:
-            self.X_ref[S] = replace(self.setup, substeps_per_period=S, n_s=1).X_ref
-        e = tracking_error(s.to_vector(), np.array([msg.substep_index]), self.X_ref[S])
-        self.pub["tracking_error"].publish(ros_io.tracking_error_message(
-            msg, e.position_m[0], e.attitude_rad[0], e.velocity_mps[0], e.angular_velocity_radps[0], e.weighted[0]))
 
     def compute(self, period: int, t0_s: float, state: BodyState) -> tuple[Command, float]:
         """The controller's checked answer, or Delta = 0 with the reason; and the wall time [s]."""

@@ -31,9 +31,10 @@ from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.scenario import REFERENCE, load_scenario, resolve
 from fwuav_sim.topics import topic
 
-from fwuav_mpc.control.controller import ControllerError, ControlSetup, dry_run
+from fwuav_mpc.control.controller import ControllerError, ControlSetup
+from fwuav_mpc.control.registry import dry_run
 from fwuav_mpc.control.problem import FORMULATIONS
-from fwuav_mpc.control.tracking import reference_rows, tracking_error
+from fwuav_sim.tracking import reference_rows, tracking_error
 
 #: The plant's sixth control for each MPC formulation (docs/model.md §8): the simulator flies what the MPC predicts.
 SIXTH_CONTROL = {name: sixth for name, (sixth, _, _) in FORMULATIONS.items()}
@@ -72,8 +73,11 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
     free = real_time_factor > 0
     log = "mpc.log" if mpc_params.get("controller", "mpc") == "mpc" else "controller.log"
+    # free-running, the controller's compiled model keeps to one thread: the simulator and the recorder
+    # need the other core to hold the pace (docs/mpc.md#the-real-time-mpc-rt-mpc)
     mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": REFERENCE[variant],
-                                                        "variant": variant, "ahead": free, **mpc_params},
+                                                        "variant": variant, "ahead": free,
+                                                        "kernel_threads": 1 if free else 0, **mpc_params},
                       env, logs / log)
     procs = [rec, mpc]
     try:

@@ -10,6 +10,10 @@ import numpy as np
 from fwuav_sim.benchmark import load_average
 
 
+#: The real-time factors of the section by default (./fwuav bench --rt-factors).
+RT_FACTORS = (0.5, 1.0, 1.5, 2.0, 3.0)
+
+
 def _load() -> str:
     return load_average() or "?"
 
@@ -24,17 +28,18 @@ def realtime_section(args) -> dict:
 
     from fwuav_mpc.ros import demo
 
-    periods = int(getattr(args, "rt_periods", 6))
-    factors = sorted(float(f) for f in getattr(args, "rt_factors", (0.05, 0.1, 0.15, 0.2)))
-    print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (MPC one period "
-          f"ahead, sim_node lockstep:=false wait_first_command:=true)")
+    periods = int(getattr(args, "rt_periods", 10))
+    factors = sorted(float(f) for f in getattr(args, "rt_factors", RT_FACTORS))
+    controller = str(getattr(args, "rt_controller", "rt-mpc"))
+    print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (controller "
+          f"{controller}, one period ahead, sim_node lockstep:=false wait_first_command:=true)")
     rows, loads = [], [_load()]
     with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
         for rtf in factors:
             out = Path(tmp) / f"rtf{rtf:g}"
             out.mkdir()
             scenario = demo.demo_scenario(out, "paper", periods)
-            run = demo.fly_closed_loop(out, scenario, periods, "paper", {}, rtf)
+            run = demo.fly_closed_loop(out, scenario, periods, "paper", {"controller": controller}, rtf)
             flight = demo.analyse(out, scenario, periods, "paper", "paper")
             held, _ = demo.outcome(flight.boundaries, flight.solves, flight.cmds, periods, run["sim_rc"], flight.late)
             errors = [b["error_controlled"] for b in flight.boundaries]
@@ -52,4 +57,4 @@ def realtime_section(args) -> dict:
     best = max(held) if held else None
     print(f"  highest factor held: {best if best is not None else 'none'} (of {', '.join(f'{f:g}' for f in factors)}); "
           f"load average before / after each run: {' | '.join(loads)}")
-    return {"periods": periods, "runs": rows, "highest_factor_held": best, "loadavg": loads}
+    return {"periods": periods, "controller": controller, "runs": rows, "highest_factor_held": best, "loadavg": loads}

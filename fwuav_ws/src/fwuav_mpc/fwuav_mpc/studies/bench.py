@@ -44,8 +44,24 @@ def _load() -> str:
     return load_average() or "?"
 
 
+def _realtime_run(periods: int) -> dict:
+    """The real-time MPC (control/realtime.py) through the harness (control.loop.fly), the same
+    closed loop as ``closed_loop``: errors at the boundaries and each solve's record."""
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly
+    from fwuav_mpc.control.realtime import RealTimeMpc
+
+    controller = RealTimeMpc(ControlSetup())
+    flight = fly(controller, periods)
+    t = flight.compute_s
+    return {"errors": flight.padded_errors(periods), "status": flight.status, "options": repr(controller.options),
+            "solves": [{"solve_time_s": dt, "iterations": c.iterations, "message": c.message}
+                       for dt, c in zip(t, flight.commands)],
+            "solve_time_median_s": float(np.median(t)), "solve_time_max_s": float(np.max(t))}
+
+
 def mpc_section(args) -> dict:
-    periods = int(getattr(args, "mpc_periods", 3))
+    periods = int(getattr(args, "mpc_periods", 6))
     formulation = str(getattr(args, "formulation", "paper"))
     orbit = load_scenario("hover_abdomen")
     problem = problem_from(orbit, formulation=formulation)  # the default weighting ('boundaries')
@@ -59,26 +75,27 @@ def mpc_section(args) -> dict:
         "paper weights": (paper_weights, SolverOptions()),
         "pre-#11": (paper_weights, SolverOptions(**legacy)),
     }
-    print(f"\nMPC closed loop, {periods} periods from the paper's initial state (108 variables, 2-period horizon, "
-          f"100 substeps, in-process, formulation {formulation}); T = {T * 1e3:.1f} ms")
+    print(f"\nMPC closed loop, {periods} periods from the paper's initial state (100 substeps, in-process, "
+          f"formulation {formulation}); T = {T * 1e3:.1f} ms\n  rt-mpc: the real-time MPC (one period on the "
+          f"boundary map, 12 directions; control/realtime.py); the others: the two-period descent (108 variables)")
     runs, loads = {}, [_load()]
+    if formulation == "paper":  # the real-time MPC puts the sixth control where the paper does
+        print("  rt-mpc: RealTimeOptions()", flush=True)
+        runs["rt-mpc"] = _realtime_run(periods)
+        loads.append(_load())
     for name, (pb, opts) in cases.items():
         print(f"  {name}: weighting {pb.weighting}, {opts}", flush=True)
         runs[name] = closed_loop(pb, opts, periods)
         loads.append(_load())
-    names = list(cases)
+    names = list(runs)
     print("\n  weighted error at the boundaries\n  " + f"{'boundary':>8}" + "".join(f" {n:>14}" for n in names))
     for p in range(periods + 1):
         print(f"  {str(p) + 'T':>8}" + "".join(f" {runs[n]['errors'][p]:>14.4f}" for n in names))
-    print("\n  solve time per period [s] (CPU s, all threads; descents; Jacobians)")
-    print(f"  {'period':>6}" + "".join(f" {n:>26}" for n in names))
+    print("\n  solve time per period [s]" + "".join(f" {n:>14}" for n in names))
     for p in range(periods):
-        cells = []
-        for n in names:
-            s = runs[n]["solves"][p]
-            cell = f"{s['solve_time_s']:.3f} ({s['cpu_time_s']:.3f}; {s['starts']}; {s['jacobians']})"
-            cells.append(cell + ("!" if s["wall_cap_bound"] else ""))
-        print(f"  {p:>6}" + "".join(f" {c:>26}" for c in cells))
+        cells = [f"{runs[n]['solves'][p]['solve_time_s']:.3f}" + ("!" if runs[n]["solves"][p].get("wall_cap_bound") else "")
+                 if p < len(runs[n]["solves"]) else "-" for n in names]
+        print(f"  {p:>25}" + "".join(f" {c:>14}" for c in cells))
     print("  (! the wall-clock cap bound: the pre-#11 settings had a 10 s wall-time budget)")
     new, old = runs["this solver"], runs["pre-#11"]
     speedup_med = old["solve_time_median_s"] / new["solve_time_median_s"]
@@ -87,19 +104,28 @@ def mpc_section(args) -> dict:
     rtf = T / max(later) if later else None
     for n in names:
         r = runs[n]
-        print(f"  {n}: solve time median {r['solve_time_median_s']:.3f} s ({r['solve_time_median_s'] / T:.1f} T), "
-              f"max {r['solve_time_max_s']:.3f} s, CPU median {r['cpu_time_median_s']:.3f} s")
-    print(f"  this solver vs pre-#11: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster (floor: median <= 1 s)")
-    if rtf is not None:
-        print(f"  free-running real time: solving one period ahead (mpc_node ahead:=true), this solver keeps up with a "
-              f"simulator at up to about T / (longest solve after period 0) = {rtf:.3f}x real time; ./fwuav bench "
-              f"--only realtime measures it over DDS")
-    print(f"  load average before / after each run: {' | '.join(loads)}")
+        print(f"  {n}: solve time median {r['solve_time_median_s'] * 1e3:.1f} ms ({r['solve_time_median_s'] / T:.2f} T), "
+              f"max {r['solve_time_max_s'] * 1e3:.1f} ms ({r['solve_time_max_s'] / T:.2f} T)")
     result = {"periods": periods, "formulation": formulation, "T_s": T, "loadavg": loads,
               "this_solver": new, "paper_weights": runs["paper weights"], "pre_11_settings": old,
               "speedup_median": speedup_med, "speedup_max": speedup_max,
               "realtime_factor_one_period_ahead_bound": rtf,
               "options": {n: f"weighting {pb.weighting}, {opts!r}" for n, (pb, opts) in cases.items()}}
+    if "rt-mpc" in runs:
+        rt = runs["rt-mpc"]
+        ratio = new["solve_time_median_s"] / rt["solve_time_median_s"]
+        print(f"  rt-mpc vs this solver: {ratio:.0f}x faster (median); rt-mpc within one period: median "
+              f"{'yes' if rt['solve_time_median_s'] <= T else 'NO'}, max "
+              f"{'yes' if rt['solve_time_max_s'] <= 2 * T else 'NO'} (floors: median <= T, max <= 2 T)")
+        result.update({"rt_mpc": rt, "rt_mpc_speedup_median": ratio})
+    print(f"  this solver vs pre-#11: {speedup_med:.1f}x (median), {speedup_max:.1f}x (max) faster")
+    if rtf is not None:
+        print(f"  free-running, one period ahead, this solver keeps up with a simulator at up to about "
+              f"T / (longest solve after period 0) = {rtf:.3f}x real time; ./fwuav bench --only realtime "
+              f"measures it over DDS")
+    print(f"  load average before / after each run: {' | '.join(loads)}")
+    for r in runs.values():  # strict JSON: null after a flight left the envelope
+        r["errors"] = [finite(e) for e in r["errors"]]
     return result  # ./fwuav bench --json writes it
 
 
@@ -109,7 +135,8 @@ def controllers_section(args) -> dict:
     time per period. A measurement, not a test."""
     import sys
 
-    from fwuav_mpc.control.controller import ControllerError, ControlSetup, make_controller
+    from fwuav_mpc.control.controller import ControllerError, ControlSetup
+    from fwuav_mpc.control.registry import make_controller
     from fwuav_mpc.control.loop import fly
 
     periods = int(getattr(args, "controller_periods", 6))

@@ -122,7 +122,8 @@ def orbit_block_maxima(variant: str) -> tuple[float, float, float, float]:
 def controller_spec(spec: str) -> tuple[str, str]:
     """(spec with a file path made absolute, sha256 of the controller's source file or "" for a
     built-in one); CampaignError if it does not load (controller.load_controller)."""
-    from fwuav_mpc.control.controller import BUILT_IN, ControllerError, load_controller
+    from fwuav_mpc.control.controller import ControllerError
+    from fwuav_mpc.control.registry import BUILT_IN, load_controller
 
     if spec in BUILT_IN:
         return spec, ""
@@ -194,7 +195,7 @@ def _controller(cfg: CampaignConfig):
     from the campaign's recorded solver settings (solver_settings). Reset before every run."""
     key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver)
     if key not in _CACHE:
-        from fwuav_mpc.control.controller import make_controller
+        from fwuav_mpc.control.registry import make_controller
         from fwuav_mpc.control.solver import SolverOptions
 
         orbit, setup = _setup(cfg)
@@ -209,7 +210,8 @@ def _controller(cfg: CampaignConfig):
 def check_controller(cfg: CampaignConfig) -> None:
     """A controller of the user's is built and asked for one period here, before any worker starts
     (controller.dry_run); CampaignError in one line if it fails."""
-    from fwuav_mpc.control.controller import ControllerError, dry_run
+    from fwuav_mpc.control.controller import ControllerError
+    from fwuav_mpc.control.registry import dry_run
 
     try:
         dry_run(cfg.controller, _setup(cfg)[1])

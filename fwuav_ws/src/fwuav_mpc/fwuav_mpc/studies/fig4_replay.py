@@ -22,7 +22,7 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState, make_model
 
-from fwuav_mpc.control.problem import W_X
+from fwuav_sim.tracking import W_X
 
 #: JSON name of each delta_rates choice (the issue's schema): their kinematics, this project's default.
 KINEMATICS = {"authors": "without", "default": "with"}

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_mpc.control.tracking import rotation_vector
+from fwuav_sim.tracking import rotation_vector
 
 NAMES = (r"\Delta\phi_{ms}", r"\Delta\theta_{0s}", r"\Delta\phi_{mk}", r"\Delta\phi_{0s}", r"\Delta\theta_{0k}",
          r"\Delta\psi_{0k}")

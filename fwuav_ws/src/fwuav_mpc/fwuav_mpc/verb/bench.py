@@ -21,18 +21,20 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--node-periods", type=count(1), default=10,
                         help="periods per sim+recorder run (the open-loop hover orbit diverges after ~16)")
     parser.add_argument("--node-repeats", type=count(1), default=3, help="sim+recorder runs (median reported)")
-    parser.add_argument("--mpc-periods", type=count(1), default=3,
-                        help="closed-loop periods of the mpc section, flown with this solver and with the pre-#11 "
-                             "settings (default 3)")
+    parser.add_argument("--mpc-periods", type=count(1), default=6,
+                        help="closed-loop periods of the mpc section, flown with the real-time MPC, the two-period "
+                             "descent and the pre-#11 settings (default 6)")
     parser.add_argument("--formulation", choices=("paper", "authors"), default="paper",
                         help="MPC problem of the mpc section (docs/model.md §8): paper (sixth control on psi_0, "
                              "|Delta| <= 0.2) or authors (their code: sixth control on psi_m, Delta changing <= "
                              "0.05 rad per interval); the closed loop flies Delta as the formulation defines it")
     parser.add_argument("--rt-factors", type=ranged(float, 0.0, 10.0, lo_open=True), nargs="+",
-                        default=(0.05, 0.1, 0.15, 0.2), metavar="R",
+                        default=(0.5, 1.0, 1.5, 2.0, 3.0), metavar="R",
                         help="realtime section: real-time factors of the free-running closed loop over DDS "
-                             "(default 0.05 0.1 0.15 0.2)")
-    parser.add_argument("--rt-periods", type=count(1), default=6, help="realtime section: periods per run (default 6)")
+                             "(default 0.5 1 1.5 2 3)")
+    parser.add_argument("--rt-periods", type=count(1), default=10, help="realtime section: periods per run (default 10)")
+    parser.add_argument("--rt-controller", default="rt-mpc", metavar="SPEC",
+                        help="realtime section: the controller of the free-running loop (default rt-mpc)")
     parser.add_argument("--controller", nargs="+", default=["mpc", "open-loop"], metavar="SPEC", dest="controllers",
                         help="controllers section: the controllers flown in-process from the paper's initial state, "
                              "side by side (mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default mpc open-loop)")

@@ -57,11 +57,13 @@ def ros_argv(params: dict, params_file: str | None = None) -> list[str]:
 class NodeProcess:
     """One node (``python -m module --ros-args -p k:=v ...``), stdout+stderr into ``log``."""
 
-    def __init__(self, module: str, params: dict, env: dict, log: Path) -> None:
+    def __init__(self, module: str, params: dict, env: dict, log: Path, cpus: set[int] | None = None) -> None:
+        """cpus: the CPUs the process (every thread it starts) may run on; None: any."""
         argv = [sys.executable, "-m", module, *ros_argv(params)]
         self.log = Path(log)
         self._file = open(self.log, "w")
-        self.popen = subprocess.Popen(argv, env=env, stdout=self._file, stderr=subprocess.STDOUT)
+        pin = (lambda: os.sched_setaffinity(0, cpus)) if cpus else None
+        self.popen = subprocess.Popen(argv, env=env, stdout=self._file, stderr=subprocess.STDOUT, preexec_fn=pin)
         self.name = module.rsplit(".", 1)[-1]
 
     def text(self) -> str:

@@ -21,8 +21,9 @@ from fwuav_sim.geometry import Butterfly, Ellipsoid
 from fwuav_sim.model.lie import quaternion_xyzw
 from fwuav_sim.model.state import BodyState as ModelBodyState
 from fwuav_sim.topics import BODY_FRAME, INERTIAL_FRAME
+from fwuav_sim.tracking import tracking_error
 
-_CLASSES = {"body_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
+_CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
             "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo}
 #: key -> (topic name, message class), from topics.TOPICS
@@ -73,18 +74,6 @@ def simulator_info_message(contract: dict, stamp_s: float) -> SimulatorInfo:
     return msg
 
 
-def tracking_error_message(state_msg: BodyState, position_m, attitude_rad, velocity_mps, angular_velocity_radps,
-                           weighted: float) -> TrackingError:
-    """The tracking error of one body-state sample (same stamp, time and indices); vectors (3,)."""
-    m = TrackingError(header=Header(stamp=state_msg.header.stamp, frame_id=INERTIAL_FRAME), time_s=state_msg.time_s,
-                      period_index=state_msg.period_index, substep_index=state_msg.substep_index,
-                      weighted_error=float(weighted))
-    for field, a in (("position_error", position_m), ("attitude_error", attitude_rad),
-                     ("velocity_error", velocity_mps), ("angular_velocity_error", angular_velocity_radps)):
-        _set3(getattr(m, field), [float(v) for v in a])
-    return m
-
-
 def _v3(a) -> Vector3:
     return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
@@ -101,9 +90,15 @@ class SampleMessages:
     simulator node: five messages per substep). Arrays are turned into lists once per period.
     """
 
-    def __init__(self, samples, substeps_per_period: int) -> None:
+    def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None) -> None:
         self.s = samples
         self.S = substeps_per_period
+        self.tracking = None  # the rows' tracking errors against X_ref (S, 18), if given
+        if X_ref is not None:
+            e = tracking_error(samples.state.to_vector(), np.arange(len(samples.t)) % substeps_per_period, X_ref)
+            self.tracking = [a.tolist() for a in e]
+            self._error = TrackingError()
+            self._error.header.frame_id = INERTIAL_FRAME
         st, d = samples.state, samples.diagnostics
         self.t = samples.t.tolist()
         self.stamps = [stamp(t) for t in self.t]
@@ -139,6 +134,20 @@ class SampleMessages:
         _set3(m.velocity, self.x_dot[row])
         _set3(m.angular_velocity, self.Omega[row])
         m.energy = self.d["E"][row]
+        return m
+
+    def tracking_error(self, row: int) -> TrackingError | None:
+        """The tracking error of a row against the reference (None without one)."""
+        if self.tracking is None:
+            return None
+        m, (pos, att, vel, omega, weighted) = self._error, (a[row] for a in self.tracking)
+        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
+        m.period_index, m.substep_index = self.indices(row)
+        _set3(m.position_error, pos)
+        _set3(m.attitude_error, att)
+        _set3(m.velocity_error, vel)
+        _set3(m.angular_velocity_error, omega)
+        m.weighted_error = weighted
         return m
 
     def odometry(self, row: int) -> Odometry:

@@ -22,6 +22,7 @@ from fwuav_sim.geometry import body_dimensions, butterfly
 from fwuav_sim.model.kinematics import joint_motion
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError, load_scenario, reference_of, with_variant
+from fwuav_sim.tracking import reference_rows
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
                                command_slot, contract, settings_from, startup_line)
 
@@ -47,10 +48,13 @@ PARAMS = [
           "authors' kinematics; the MPC's delta_rates); empty: the scenario's; docs/model.md §3.3"),
     Param("wait_first_command", False, "free-running: wait (up to command_timeout_s) for the first period's "
           "command, then run free (for mpc_node ahead:=true)"),
-    Param("wait_for_subscribers", 0, "before the first period, wait for this many body-state subscribers "
+    Param("wait_for_subscribers", 0, "before the first period, wait for this many nodes subscribed to the body "
+          "state or the boundary state "
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
 ]
+#: The longest wait at a period's start for a command already on its way [s] (free-running).
+COMMAND_INTAKE_S = 0.002
 NODE_KEYS = ("scenario", "reference", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s")  # resolved here
 
 
@@ -79,9 +83,21 @@ class SimNode(Node):
         self.lockstep = LockStep(self.settings, self.command_topic)
         reference = values["reference"] or reference_of(scenario)
         self.contract = contract(self.settings, scenario, values["scenario"], reference)
+        self.X_ref = self._reference_rows(reference, scenario)
         self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
+
+    def _reference_rows(self, reference: str, scenario) -> np.ndarray | None:
+        """X_d at every substep of one period (tracking.reference_rows) of the reference orbit, flown by
+        this node's variant; None without a reference (then no tracking error is published)."""
+        if not reference:
+            return None
+        try:
+            orbit = with_variant(load_scenario(reference), scenario.model.aero.variant)
+        except ScenarioError as exc:
+            raise ScenarioError(f"reference: {exc}") from None
+        return reference_rows(orbit, self.settings.substeps_per_period)
 
     # -- commands (the decisions are session.LockStep's) --------------------------------------
     def _on_command(self, msg) -> None:
@@ -107,15 +123,20 @@ class SimNode(Node):
             getattr(self.get_logger(), verdict.level)(verdict.message)
         return verdict.go
 
+    def state_subscribers(self) -> int:
+        """The nodes subscribed to the body state or the boundary state (a recorder, a controller)."""
+        return len({(i.node_namespace, i.node_name) for key in ("body_state", "boundary_state")
+                    for i in self.get_subscriptions_info_by_topic(self.pub[key].topic_name)})
+
     def wait_for_subscribers(self, stop) -> None:
-        """Hold the first sample until the wanted subscribers (a recorder) are matched."""
+        """Hold the first sample until the wanted subscribers (a recorder, a controller) are matched."""
         if self.wait_subscribers == 0:
             return
-        topic = self.pub["body_state"].topic_name
-        self._spin_for(self.startup_timeout_s, lambda: self.count_subscribers(topic) >= self.wait_subscribers, stop)
-        if self.count_subscribers(topic) < self.wait_subscribers:
-            self.get_logger().warning(f"only {self.count_subscribers(topic)} of {self.wait_subscribers} subscribers "
-                                      f"on {topic} after {self.startup_timeout_s:g} s: starting anyway")
+        self._spin_for(self.startup_timeout_s, lambda: self.state_subscribers() >= self.wait_subscribers, stop)
+        if self.state_subscribers() < self.wait_subscribers:
+            topics = f"{self.pub['body_state'].topic_name} or {self.pub['boundary_state'].topic_name}"
+            self.get_logger().warning(f"only {self.state_subscribers()} of {self.wait_subscribers} subscribers on "
+                                      f"{topics} after {self.startup_timeout_s:g} s: starting anyway")
         self._spin_for(0.2, stop=stop)  # let the reliable writers finish matching
 
     def wait_for_controller(self, stop) -> bool:
@@ -125,8 +146,11 @@ class SimNode(Node):
         return stop.requested or self._log(self.lockstep.startup(self._command_publishers()))
 
     def command_for(self, period: int, stop) -> tuple[bool, np.ndarray | None]:
-        """(go on?, knots or None for Delta = 0) for the period about to be flown."""
-        self.executor_.spin_once(timeout_sec=0.0)
+        """(go on?, knots or None for Delta = 0) for the period about to be flown. A command already
+        delivered is taken first (COMMAND_INTAKE_S at most): behind its pace the node publishes the
+        period's samples without serving callbacks in between, and one spin_once(0) does not always
+        take a waiting message."""
+        self._spin_for(COMMAND_INTAKE_S, lambda: self.lockstep.has(period), stop)
         if self.lockstep.must_wait(period, self._command_publishers()):
             self._spin_for(self.settings.command_timeout_s, lambda: self.lockstep.has(period), stop)
             if stop.requested:
@@ -137,8 +161,14 @@ class SimNode(Node):
     # -- publishing --------------------------------------------------------------------------
     def publish_state(self, msgs: ros_io.SampleMessages, row: int) -> None:
         self.pub["clock"].publish(msgs.clock(row))
-        self.pub["body_state"].publish(msgs.body_state(row))
+        body = msgs.body_state(row)
+        self.pub["body_state"].publish(body)
+        if body.substep_index == 0:  # a period boundary: what a controller subscribes to
+            self.pub["boundary_state"].publish(body)
         self.pub["odometry"].publish(msgs.odometry(row))
+        error = msgs.tracking_error(row)
+        if error is not None:
+            self.pub["tracking_error"].publish(error)
 
     def publish_joints(self, msgs: ros_io.SampleMessages, row: int) -> None:
         self.pub["wing_state"].publish(msgs.wing_state(row))
@@ -165,7 +195,7 @@ class SimNode(Node):
             p = self.session.period_index
             if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
                 self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
-            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S), 0)
+            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, self.X_ref), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
             if not go:
@@ -175,7 +205,7 @@ class SimNode(Node):
             if stop.requested:
                 break
             samples = self.session.fly_period(knots)
-            msgs = ros_io.SampleMessages(samples, S)
+            msgs = ros_io.SampleMessages(samples, S, self.X_ref)
             last = (msgs, samples)
             self.publish_joints(msgs, 0)
             for row in range(1, min(S, samples.n_valid)):

@@ -1,4 +1,4 @@
-"""The tracking error (control/tracking.py, docs/model.md §8) against independent formulas: the
+"""The tracking error (fwuav_sim/tracking.py, docs/model.md §8) against independent formulas: the
 attitude error against scipy's rotation vector, the weighted error against the weights written
 out per quantity (15 on x, 1.5 on each entry of R, 5 on x_dot, 1 on Omega)."""
 from __future__ import annotations
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from fwuav_mpc.control.tracking import rotation_vector, tracking_error
+from fwuav_sim.tracking import rotation_vector, tracking_error
 from fwuav_sim.model.state import BodyState
 
 #: rotation angles of the attitude errors checked [rad]: zero, tiny, small, large, up to pi - 1e-3

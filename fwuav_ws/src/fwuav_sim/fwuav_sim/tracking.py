@@ -1,7 +1,9 @@
-"""The tracking error of a flight against the MPC's reference orbit X_d(t) (docs/model.md §8), no ROS.
+"""The tracking error of a flight against a reference hover orbit X_d(t) and the weights of the
+weighted error ||W_x o (X - X_d)|| (docs/model.md §8), no ROS.
 
 The reference repeats every period: row k of ``reference_rows`` is X_d at substep k of any period.
-Used by the MPC node (one TrackingError message per body state), the demo's summary and Fig. 4.
+Used by the simulator node (one TrackingError message per body state, against the reference it names
+on /fwuav/simulator_info), the controllers (their figure of merit), the demo's summary and Fig. 4.
 """
 from __future__ import annotations
 
@@ -12,7 +14,8 @@ import numpy as np
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.scenario import Scenario
 
-from fwuav_mpc.control.problem import W_X
+#: Published state weights (docs/model.md §8): x, R (column-major), x_dot, Omega.
+W_X = np.r_[np.full(3, 15.0), np.full(9, 1.5), np.full(3, 5.0), np.ones(3)]
 
 
 def reference_rows(orbit: Scenario, substeps_per_period: int) -> np.ndarray:
