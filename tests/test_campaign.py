@@ -400,7 +400,7 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     from fwuav_mpc.studies.campaign import CONFIG, NOT_RECORDED, CampaignConfig, CampaignError, _controller, check_dir, make_config
     from fwuav_mpc.control.solver import SolverOptions
 
-    cfg = make_config("small", periods=3)
+    cfg = make_config("small", periods=3, controller="mpc")
     assert cfg.weighting == "boundaries"
     recorded = json.loads(cfg.mpc_solver)
     assert recorded["max_iterations"] == cfg.mpc_iterations and recorded["time_budget_s"] >= 1e9
@@ -415,9 +415,24 @@ def test_a_campaign_written_before_the_controller_was_recorded_is_not_resumed(tm
     (tmp_path / "parts" / "run-0.parquet").write_bytes(b"")
     for weighting in ("boundaries", "paper"):
         with pytest.raises(CampaignError, match="weighting = 'paper'" if weighting == "boundaries" else "mpc_solver"):
-            check_dir(tmp_path, make_config("small", periods=3, weighting=weighting))
+            check_dir(tmp_path, make_config("small", periods=3, controller="mpc", weighting=weighting))
     open_loop = make_config("small", periods=3, controller="open-loop").to_json()
     del open_loop["weighting"], open_loop["mpc_solver"]
     assert CampaignConfig.from_json(open_loop).mpc_solver == ""  # an open-loop campaign has no solver
     with pytest.raises(CampaignError, match="--weighting 'uniform'"):
         make_config("small", weighting="uniform")
+
+
+def test_the_default_controller_is_the_real_time_mpc_with_its_settings_recorded(tmp_path):
+    """A campaign without --controller flies rt-mpc; its RealTimeOptions are part of campaign.json (so
+    a resumed campaign cannot mix two settings) and what the workers build."""
+    import dataclasses
+
+    from fwuav_mpc.control.realtime import RealTimeOptions
+    from fwuav_mpc.studies.campaign import _controller, make_config
+
+    cfg = make_config("small", periods=3)
+    assert cfg.controller == "rt-mpc"
+    recorded = json.loads(cfg.mpc_solver)
+    assert recorded == dataclasses.asdict(RealTimeOptions())
+    assert _controller(cfg)[1].options == RealTimeOptions(**recorded)

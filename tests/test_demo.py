@@ -46,7 +46,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     out = tmp_path / "run"
     if variant == "consistent":
         out.mkdir()  # an existing empty folder is a fine place to write (a non-empty one is refused)
-    run = demo(out, ros_env, "--periods", "1", "--max-jacobians", "1", "--variant", variant)
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "1", "--max-jacobians", "1", "--variant", variant)
     assert run.returncode == 0, run.stdout + run.stderr
     for name in ("bag/metadata.yaml", "fig4_mpc.png", "fig4_mpc.svg", "error.png", "error.svg", "summary.json",
                  "uncontrolled.npz", "scenario.yaml", "logs/sim.log", "logs/mpc.log", "logs/record.log"):
@@ -89,7 +89,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
 def test_demo_without_optimization_says_not_stabilised_and_fails(tmp_path, ros_env):
     """--max-iterations 0 sends Delta = 0: the flight departs, and the demo must say so."""
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--periods", "1", "--max-iterations", "0")
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "1", "--max-iterations", "0")
     assert run.returncode == 1, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
     assert summary["outcome"] == "not stabilised"
@@ -134,7 +134,7 @@ def test_the_authors_formulation_flies_the_plant_it_predicts(tmp_path, ros_env):
     from fwuav_sim.topics import topic
 
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--periods", "1", "--max-jacobians", "1", "--formulation", "authors")
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "1", "--max-jacobians", "1", "--formulation", "authors")
     assert run.returncode == 0, run.stdout + run.stderr
     (cmd,) = [m for _, m in decoded(out / "bag", {topic("command")})]
     knots = np.asarray(cmd.delta).reshape(6, -1)
@@ -163,7 +163,7 @@ def test_without_delta_rates_both_nodes_fly_the_authors_kinematics(tmp_path, ros
     from fwuav_sim.topics import topic
 
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--periods", "1", "--max-jacobians", "1", "--formulation", "authors",
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "1", "--max-jacobians", "1", "--formulation", "authors",
                "--delta-rates", "without")
     assert run.returncode == 0, run.stdout + run.stderr
     (cmd,) = [m for _, m in decoded(out / "bag", {topic("command")})]
@@ -213,7 +213,7 @@ def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_ti
 
     out = tmp_path / "run"
     budget = {"extra_starts": 0}  # one descent (0.2 s here; with one Jacobian too it does not stabilise)
-    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "0.02",
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "2", "--real-time-factor", "0.02",
                *(f"--{k.replace('_', '-')}={v}" for k, v in budget.items()))
     assert run.returncode == 0, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
@@ -234,9 +234,37 @@ def test_free_running_loop_too_fast_for_the_solver_says_so(tmp_path, ros_env):
     """--real-time-factor 5 (17 ms of wall time per period): the commands solved ahead arrive after
     their periods began; the simulator flies those with Delta = 0 and the demo names them and fails."""
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--periods", "2", "--real-time-factor", "5")
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "2", "--real-time-factor", "5")
     assert run.returncode == 1, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
     assert summary["outcome"] == "not stabilised" and summary["periods_flown_without_their_command"] == [1]
     assert any("period 1: its command arrived after the period began" in r for r in summary["outcome_reasons"])
     assert "period 1: no command at its start (free-running)" in (out / "logs" / "sim.log").read_text()
+
+
+def test_the_default_demo_flies_the_real_time_mpc_as_in_process(tmp_path, ros_env):
+    """./fwuav demo with no controller named flies the real-time MPC (rt-mpc) over DDS: the recorded
+    boundary errors are those of the same controller flown in-process (control.loop.fly), and the
+    demo stabilises the paper's initial state."""
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly
+    from fwuav_mpc.control.realtime import RealTimeMpc
+
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--periods", "3")
+    assert run.returncode == 0, run.stdout + run.stderr
+    summary = _strict((out / "summary.json").read_text())
+    assert summary["controller"] == "rt-mpc" and summary["outcome"] == "stabilised"
+    flown = [b["error_controlled"] for b in summary["boundaries"]]
+    np.testing.assert_allclose(flown, fly(RealTimeMpc(ControlSetup()), 3).errors, rtol=0, atol=1e-9)
+    assert "rt-mpc: " in summary["solves"][0]["message"] and (out / "logs" / "controller.log").is_file()
+
+
+def test_the_mpc_settings_with_another_controller_are_refused(tmp_path, ros_env):
+    """--max-iterations (a setting of the two-period MPC) with the default controller would be
+    ignored: refused in one line naming it, before anything starts."""
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--max-iterations", "3", "--seed", "1")
+    assert run.returncode == 2, run.stdout + run.stderr
+    assert "--max-iterations, --seed: the two-period MPC's settings, for --controller mpc only" in run.stderr
+    assert not out.exists()

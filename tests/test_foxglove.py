@@ -169,7 +169,8 @@ def test_a_bag_cut_short_opens_in_foxglove(node, recorded, tmp_path):
 @pytest.fixture(scope="module")
 def demo_run(tmp_path_factory, ros_env) -> Path:
     out = tmp_path_factory.mktemp("foxglove_demo") / "run"
-    run = subprocess.run([str(ROOT / "fwuav"), "demo", "--periods", "1", "--max-jacobians", "1", "-o", str(out)],
+    run = subprocess.run([str(ROOT / "fwuav"), "demo", "--controller", "mpc", "--periods", "1", "--max-jacobians", "1", "-o",
+                          str(out)],
                          env=ros_env, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stdout + run.stderr
     return out

@@ -321,6 +321,7 @@ def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, 
     periods = 10
     bag, _ = record_run(tmp_path, ros_env, "drained", {"scenario": "hover_abdomen", "periods": periods})
     counts = dict(Counter(m.topic for m in BagReader(bag).messages()))
-    streams = ["/clock", "/fwuav/body_state", "/fwuav/diagnostics", "/fwuav/odometry", "/fwuav/wing_state"]
+    streams = ["/clock", "/fwuav/body_state", "/fwuav/diagnostics", "/fwuav/odometry", "/fwuav/wing_state",
+               "/fwuav/tracking_error"]
     assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods,
-                      "/fwuav/simulator_info": 1}, counts
+                      "/fwuav/boundary_state": periods + 1, "/fwuav/simulator_info": 1}, counts

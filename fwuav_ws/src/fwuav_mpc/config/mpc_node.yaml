@@ -8,7 +8,7 @@
 # The MPC's own settings (horizon_periods to seed) apply to controller mpc only, the rt_* ones to rt-mpc only.
 fwuav_mpc:
   ros__parameters:
-    # the controller: mpc | rt-mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
+    # the controller: rt-mpc | mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
     controller: mpc
     # hover-orbit scenario: reference X_d and hover kinematics (a string)
     reference: hover_abdomen

@@ -80,3 +80,47 @@ def test_same_solve_with_one_and_two_blas_threads():
         out[n] = subprocess.run([sys.executable, "-c", SOLVE_IN_A_PROCESS], env=env, capture_output=True, text=True,
                                 timeout=300, check=True).stdout
     assert out["1"] == out["2"] and out["1"].startswith("[")
+
+
+def _real_time_flight(periods: int = 3):
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly as fly_controller
+    from fwuav_mpc.control.realtime import RealTimeMpc
+
+    flight = fly_controller(RealTimeMpc(ControlSetup()), periods)
+    return np.array([c.delta for c in flight.commands]), np.array(flight.errors)
+
+
+def test_the_real_time_mpc_is_the_same_idle_and_loaded(busy):
+    """The real-time MPC's budget is work too (iterations, rollouts): the same knots and errors, bit for
+    bit, with the cores idle and with two busy loops on them."""
+    for p in busy:
+        p.send_signal(19)  # SIGSTOP
+    d_idle, e_idle = _real_time_flight()
+    for p in busy:
+        p.send_signal(18)  # SIGCONT
+    d_load, e_load = _real_time_flight()
+    assert all(p.poll() is None for p in busy)
+    np.testing.assert_array_equal(d_load, d_idle)
+    np.testing.assert_array_equal(e_load, e_idle)
+    assert e_idle[-1] < e_idle[0]
+
+
+REAL_TIME_IN_A_PROCESS = """
+from fwuav_mpc.control.controller import ControlSetup
+from fwuav_mpc.control.loop import fly
+from fwuav_mpc.control.realtime import RealTimeMpc
+f = fly(RealTimeMpc(ControlSetup()), 2)
+print(repr([float(v) for c in f.commands for v in c.delta.ravel()] + [float(e) for e in f.errors]))
+"""
+
+
+def test_the_real_time_mpc_is_the_same_with_one_and_two_kernel_threads():
+    """Free-running, the controller node runs the compiled model on one thread (kernel_threads:=1), the
+    in-process harness on all: each trajectory of a batch is integrated by one thread, so the answers
+    are the same bits."""
+    import os
+
+    out = {n: subprocess.run([sys.executable, "-c", REAL_TIME_IN_A_PROCESS], env={**os.environ, "NUMBA_NUM_THREADS": n},
+                             capture_output=True, text=True, timeout=300, check=True).stdout for n in ("1", "2")}
+    assert out["1"] == out["2"] and out["1"].startswith("[")

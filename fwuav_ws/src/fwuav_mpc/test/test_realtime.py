@@ -80,7 +80,7 @@ def test_the_predicted_boundary_is_where_the_plant_flies(setup, jacobian):
 
 def test_the_work_is_bounded_and_counted(setup, monkeypatch):
     """Every one-period rollout the solve flies, counted at the model's simulate: at most
-    max_rollouts (3 + 3 x iterations for the orbit Jacobian, + k with differences), and what the
+    max_rollouts (3 + 3 x iterations with the orbit Jacobian, + k with differences), and what the
     solve reports."""
     flown = []
     real = poincare.simulate
@@ -96,7 +96,7 @@ def test_the_work_is_bounded_and_counted(setup, monkeypatch):
         flown.clear()
         s = solve(pb, options, boundary.state, boundary.t_s)
         assert sum(flown) == s.rollouts <= options.max_rollouts, (options, flown, s)
-    assert RealTimeOptions().max_rollouts == 18 and RealTimeOptions(jacobian="difference").max_rollouts == 30
+    assert RealTimeOptions().max_rollouts == 12 and RealTimeOptions(jacobian="difference").max_rollouts == 24
 
 
 def test_an_answer_depends_on_the_boundary_only(setup):

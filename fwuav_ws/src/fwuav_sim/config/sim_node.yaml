@@ -37,7 +37,7 @@ fwuav_sim:
     delta_rates: ""
     # free-running: wait (up to command_timeout_s) for the first period's command, then run free (for mpc_node ahead:=true) (true or false)
     wait_first_command: false
-    # before the first period, wait for this many body-state subscribers (e.g. 1 for a recorder) (an integer in [0, 1000])
+    # before the first period, wait for this many nodes subscribed to the body state or the boundary state (e.g. 1 for a recorder) (an integer in [0, 1000])
     wait_for_subscribers: 0
     # longest wait for those subscribers [s] (a number in [0, 3600])
     startup_timeout_s: 10.0

@@ -17,6 +17,9 @@ from fwuav_mpc.control.realtime import RealTimeMpc
 
 #: The controllers named by a word; any other is MODULE:CLASS or path/to/file.py:CLASS.
 BUILT_IN: dict[str, type] = {"mpc": MpcController, "open-loop": OpenLoop, "rt-mpc": RealTimeMpc}
+#: The controller of the demo, the campaign and the controller node when none is named: the real-time MPC,
+#: which meets every floor of the two-period descent (mpc) at one period of compute (docs/mpc.md).
+DEFAULT = "rt-mpc"
 
 
 def _module_of(spec: str, where: str):

@@ -39,14 +39,14 @@ from fwuav_sim.scenario import ScenarioError
 
 from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup, compute_checked
 from fwuav_mpc.control.realtime import RealTimeOptions
-from fwuav_mpc.control.registry import BUILT_IN, make_controller
+from fwuav_mpc.control.registry import BUILT_IN, DEFAULT, make_controller
 from fwuav_mpc.control.problem import FORMULATIONS
 from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
 from fwuav_mpc.control.solver import SolverOptions
 
 #: The controller's setup (ControlSetup) and the node's own behaviour: every controller.
 COMMON = [
-    Param("controller", "mpc", "the controller: mpc | rt-mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
+    Param("controller", "rt-mpc", "the controller: rt-mpc | mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
           "(docs/controllers.md)"),
     Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
     Param("variant", "", "aerodynamic variant of the plant (paper | consistent); empty: the reference's"),
@@ -118,7 +118,7 @@ def options_of(v: dict) -> dict:
 
 
 class ControllerNode(Node):
-    def __init__(self, name: str = "fwuav_controller", default_controller: str = "mpc") -> None:
+    def __init__(self, name: str = "fwuav_controller", default_controller: str = DEFAULT) -> None:
         super().__init__(name)
         table = [replace(p, default=default_controller) if p.name == "controller" else p for p in PARAMS]
         v = node_runtime.declare(self, table)
@@ -224,7 +224,7 @@ class ControllerNode(Node):
 
 
 def main(argv: list[str] | None = None, name: str = "controller_node", node_name: str = "fwuav_controller",
-         default_controller: str = "mpc") -> int:
+         default_controller: str = DEFAULT) -> int:
     return node_runtime.run_node(argv, name, lambda: ControllerNode(node_name, default_controller),
                                  (ScenarioError, ControllerError))
 

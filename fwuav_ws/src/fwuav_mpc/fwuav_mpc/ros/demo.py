@@ -32,7 +32,7 @@ from fwuav_sim.scenario import REFERENCE, load_scenario, resolve
 from fwuav_sim.topics import topic
 
 from fwuav_mpc.control.controller import ControllerError, ControlSetup
-from fwuav_mpc.control.registry import dry_run
+from fwuav_mpc.control.registry import DEFAULT, dry_run
 from fwuav_mpc.control.problem import FORMULATIONS
 from fwuav_sim.tracking import reference_rows, tracking_error
 
@@ -234,14 +234,26 @@ def check_controller(spec: str, variant: str, formulation: str, delta_rates: str
     return spec
 
 
+#: The demo's options that set the two-period MPC's solver (flag, attribute): refused with another controller.
+MPC_ONLY = (("--max-iterations", "max_iterations"), ("--max-jacobians", "max_jacobians"),
+            ("--time-budget", "time_budget"), ("--weighting", "weighting"), ("--extra-starts", "extra_starts"),
+            ("--seed", "seed"))
+
+
 def main(args) -> int:
     periods = int(args.periods)
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
     out = Path(args.output or Path.cwd() / "runs" / stamp)
     formulation = getattr(args, "formulation", None) or "paper"
+    spec = getattr(args, "controller", None) or DEFAULT
+    given = [flag for flag, name in MPC_ONLY if getattr(args, name, None) is not None]
+    if given and spec != "mpc":  # they would be ignored: say so instead
+        print(f"fwuav demo: {', '.join(given)}: the two-period MPC's settings, for --controller mpc only "
+              f"(the controller is {spec})", file=sys.stderr)
+        return 2
     try:  # a new or empty folder; a non-empty one is refused before any work (docs/commands.md, outputs), as a
         check_demo_folder(out, bool(getattr(args, "force", False)))  # controller that fails its first period
-        controller = check_controller(getattr(args, "controller", None) or "mpc", args.variant, formulation,
+        controller = check_controller(spec, args.variant, formulation,
                                       getattr(args, "delta_rates", None) or "")
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
@@ -259,7 +271,7 @@ def main(args) -> int:
 def _run(args, out: Path, periods: int, controller: str) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
-    who = "MPC" if controller == "mpc" else f"controller {controller}"
+    who = {"mpc": "MPC", "rt-mpc": "real-time MPC"}.get(controller, f"controller {controller}")
     mode = f"simulator free-running at {rtf:g}x real time, {who} one period ahead" if rtf > 0 else f"{who} in lock-step"
     print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
           f"output {out}", flush=True)
@@ -342,8 +354,8 @@ def check_demo_folder(out: Path, force: bool) -> None:
 def interrupted(out: Path, periods: int) -> int:
     """Ctrl-C/SIGTERM during the demo: say in one line what is kept, and mark the folder as an
     interrupted demo (summary.json), so that a later ``-o`` on it says what it holds."""
-    mpc_log = out / "logs" / "mpc.log"
-    answered = sum(ln.startswith("period ") for ln in mpc_log.read_text().splitlines()) if mpc_log.is_file() else 0
+    logs = [out / "logs" / name for name in ("mpc.log", "controller.log")]  # the controller node's (fly_closed_loop)
+    answered = sum(ln.startswith("period ") for log in logs if log.is_file() for ln in log.read_text().splitlines())
     bag = out / "bag"
     (out / "summary.json").write_text(json.dumps({
         "periods": periods, "outcome": "interrupted", "periods_answered": answered,

@@ -3,11 +3,13 @@ node name ``fwuav_mpc``, hosting the MPC unless ``controller`` says otherwise (d
 from __future__ import annotations
 
 import sys
+from dataclasses import replace
 
 from fwuav_mpc.ros import controller_node
 
 PARAMS_NODE_NAME = "fwuav_mpc"
-PARAMS = controller_node.PARAMS  #: the controller node's parameters (controller default: mpc)
+#: the controller node's parameters, with controller default mpc
+PARAMS = [replace(p, default="mpc") if p.name == "controller" else p for p in controller_node.PARAMS]
 
 
 def main(argv: list[str] | None = None) -> int:

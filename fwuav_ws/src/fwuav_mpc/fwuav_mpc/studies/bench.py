@@ -140,7 +140,7 @@ def controllers_section(args) -> dict:
     from fwuav_mpc.control.loop import fly
 
     periods = int(getattr(args, "controller_periods", 6))
-    specs = list(getattr(args, "controllers", ["mpc", "open-loop"]))
+    specs = list(getattr(args, "controllers", ["rt-mpc", "mpc", "open-loop"]))
     setup = ControlSetup()
     print(f"\nControllers in closed loop, {periods} periods from the paper's initial state (in-process, "
           f"{setup.substeps_per_period} substeps); T = {setup.T_s * 1e3:.1f} ms")

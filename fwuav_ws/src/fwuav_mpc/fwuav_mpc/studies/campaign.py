@@ -75,7 +75,7 @@ class CampaignConfig:
     tolerance: float  #: stabilised: weighted error at the last boundary <= tolerance
     mpc_iterations: int
     weighting: str = WEIGHTINGS[0]  #: the MPC cost's knot weights (problem.py)
-    mpc_solver: str = ""  #: the MPC's SolverOptions as sorted JSON (solver_settings); "" another controller
+    mpc_solver: str = ""  #: the MPC's SolverOptions or the real-time MPC's RealTimeOptions as sorted JSON (solver_settings)
     controller_source: str = ""  #: sha256 of a MODULE:CLASS / file.py:CLASS controller's file ("" built in)
 
     def to_json(self) -> dict:
@@ -97,8 +97,13 @@ NOT_RECORDED = "not recorded (written before the solver settings were part of a 
 
 
 def solver_settings(controller: str, mpc_iterations: int) -> str:
-    """The MPC's SolverOptions of a campaign as sorted JSON ("" open loop): the controller's defaults
-    with ``mpc_iterations`` and a wall-clock cap so large that it never binds (HUGE_BUDGET_S)."""
+    """The MPC's SolverOptions of a campaign as sorted JSON: the controller's defaults with
+    ``mpc_iterations`` and a wall-clock cap so large that it never binds (HUGE_BUDGET_S); the
+    real-time MPC's RealTimeOptions (its defaults); "" for any other controller."""
+    if controller == "rt-mpc":
+        from fwuav_mpc.control.realtime import RealTimeOptions
+
+        return json.dumps(asdict(RealTimeOptions()), sort_keys=True)
     if controller != "mpc":
         return ""
     from fwuav_mpc.control.solver import SolverOptions
@@ -138,7 +143,7 @@ def controller_spec(spec: str) -> tuple[str, str]:
     return spec, hashlib.sha256(Path(source).read_bytes()).hexdigest() if source else ""
 
 
-def make_config(preset: str, scales=None, periods: int = 12, controller: str = "mpc", variant: str = "paper",
+def make_config(preset: str, scales=None, periods: int = 12, controller: str = "rt-mpc", variant: str = "paper",
                 seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
                 weighting: str = WEIGHTINGS[0]) -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
@@ -203,6 +208,10 @@ def _controller(cfg: CampaignConfig):
         if cfg.controller == "mpc":
             options = {"weighting": cfg.weighting,
                        "options": SolverOptions(**json.loads(cfg.mpc_solver)) if cfg.mpc_solver else SolverOptions()}
+        elif cfg.controller == "rt-mpc" and cfg.mpc_solver:
+            from fwuav_mpc.control.realtime import RealTimeOptions
+
+            options = {"options": RealTimeOptions(**json.loads(cfg.mpc_solver))}
         _CACHE[key] = (orbit, make_controller(cfg.controller, setup, **options))
     return _CACHE[key]
 

@@ -35,9 +35,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--rt-periods", type=count(1), default=10, help="realtime section: periods per run (default 10)")
     parser.add_argument("--rt-controller", default="rt-mpc", metavar="SPEC",
                         help="realtime section: the controller of the free-running loop (default rt-mpc)")
-    parser.add_argument("--controller", nargs="+", default=["mpc", "open-loop"], metavar="SPEC", dest="controllers",
+    parser.add_argument("--controller", nargs="+", default=["rt-mpc", "mpc", "open-loop"], metavar="SPEC", dest="controllers",
                         help="controllers section: the controllers flown in-process from the paper's initial state, "
-                             "side by side (mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default mpc open-loop)")
+                             "side by side (rt-mpc, mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default rt-mpc mpc open-loop)")
     parser.add_argument("--controller-periods", type=count(1), default=6,
                         help="controllers section: periods per flight (default 6)")
     parser.add_argument("--env-batch", type=count(1), default=128,

@@ -17,9 +17,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scales", type=float, nargs="+", metavar="S",
                         help="perturbation scales, multiplying the preset's block sizes (default: the preset's)")
     parser.add_argument("--periods", type=int, default=12, help="flapping periods per run (default 12)")
-    parser.add_argument("--controller", default="mpc", metavar="SPEC",
-                        help="mpc (default), open-loop (Delta = 0), MODULE:CLASS or path/to/file.py:CLASS "
-                             "(docs/controllers.md)")
+    parser.add_argument("--controller", default="rt-mpc", metavar="SPEC",
+                        help="rt-mpc (default: the real-time MPC), mpc (the paper's two-period MPC), open-loop "
+                             "(Delta = 0), MODULE:CLASS or path/to/file.py:CLASS (docs/controllers.md)")
     parser.add_argument("--variant", default="paper", help="model variant: paper (default) or consistent")
     parser.add_argument("--seed", type=int, default=0, help="campaign seed; run r draws from SeedSequence([seed, r])")
     parser.add_argument("--preset", default="small", help="block sizes and default scales: small (default), "

@@ -7,16 +7,16 @@ import argparse
 from fwuav_sim.verb import add_ros_arguments, run_node
 
 NAME = "controller"
-HELP = "run a controller as a node (mpc, open-loop or your own MODULE:CLASS) against ./fwuav sim"
+HELP = "run a controller as a node (rt-mpc, mpc, open-loop or your own MODULE:CLASS) against ./fwuav sim"
 DESCRIPTION = ("Answers every period boundary of the simulator with the controller's Delta schedule, and "
-               "publishes the command, the controller status and the tracking error, as the MPC node does. "
+               "publishes the command and the controller status, as the MPC node does. "
                "Start the simulator with wait_for_controller_s so that it waits for this node, e.g. "
                "./fwuav sim --periods 6 --scenario paper_initial --ros-args -p wait_for_controller_s:=60")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--controller", default=None, metavar="SPEC",
-                        help="mpc (default), open-loop, MODULE:CLASS or path/to/file.py:CLASS")
+                        help="rt-mpc (default), mpc, open-loop, MODULE:CLASS or path/to/file.py:CLASS")
     parser.add_argument("--periods", type=int, help="answer only periods 0 .. N-1 (default: all)")
     parser.add_argument("--ahead", action="store_true", default=None,
                         help="answer one period ahead (for a free-running simulator with wait_first_command)")

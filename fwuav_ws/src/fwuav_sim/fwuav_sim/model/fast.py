@@ -27,7 +27,6 @@ import math
 from dataclasses import fields
 from pathlib import Path
 
-import numba
 import numpy as np
 from numba import njit, prange
 from numba.extending import overload
@@ -723,8 +722,9 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
     sixth_m = delta is not None and delta.sixth == "psi_m"  # one choice per DeltaSchedule (batch)
     rates = delta is None or delta.rates == "with"
     U = kp.shape[0]
-    threads = numba.get_num_threads()
-    joint_table = joint_table_parallel if U >= threads > 1 else joint_table_serial
+    # The compiled variant depends on the batch only, never on the thread count, so that a result is
+    # the same bits on any number of cores (fastmath's reassociation compiles the two differently).
+    joint_table = joint_table_parallel if U > 1 else joint_table_serial
     body = body_constants(model.params)
     r, cw = np.ascontiguousarray(model.quad.r), np.ascontiguousarray(model.quad.cw)
     paper, aero = model.aero.variant == "paper", bool(model.aero.enabled)
@@ -738,7 +738,7 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
         if alive == 0:
             break
         joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, done, n, c, table, sixth_m, rates)
-        step = rollout_parallel if alive >= threads > 1 else rollout_serial
+        step = rollout_parallel if alive > 1 else rollout_serial
         step(group, table, done, n, h, body, r, cw, paper, aero, A, bw, envelope.max_speed,
              envelope.max_rate, out["x"], out["R"], out["x_dot"], out["Omega"], n_valid)
         done += n
