@@ -382,7 +382,8 @@ def print_summary(s: dict) -> None:
     if s["solve_time_median_s"] is not None:
         print(f"solve time median {s['solve_time_median_s']:.2f} s ({s['solve_time_median_over_T']:.1f} T), "
               f"max {s['solve_time_max_s']:.2f} s (load average {s['loadavg_at_end']})")
-    print("(iterations: summed over the descents of a solve; max_iterations is per descent)")
+    if s["controller"] == "mpc":
+        print("(iterations: summed over the descents of a solve; max_iterations is per descent)")
     if s["real_time_factor"] is not None:
         late = s["periods_flown_without_their_command"]
         print(f"free-running at {s['real_time_factor']:g}x real time (a period every "

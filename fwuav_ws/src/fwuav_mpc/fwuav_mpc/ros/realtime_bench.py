@@ -10,6 +10,19 @@ import numpy as np
 from fwuav_sim.benchmark import load_average
 
 
+#: A factor holds only if the simulator flew at least this fraction of it: behind its pace (it cannot
+#: publish a period's messages in time) it slows the loop down and leaves a slow controller time.
+PACE_TOLERANCE = 0.95
+
+
+def achieved_pace(sim_log: str) -> float | None:
+    """The real-time factor the simulator reports it flew at ("done: ... (1.00x real time)"), or None."""
+    import re
+
+    m = re.search(r"done: .* \(([0-9.]+)x real time\)", sim_log)
+    return float(m.group(1)) if m else None
+
+
 #: The real-time factors of the section by default (./fwuav bench --rt-factors).
 RT_FACTORS = (0.5, 1.0, 1.5, 2.0, 3.0)
 
@@ -19,10 +32,11 @@ def _load() -> str:
 
 
 def realtime_section(args) -> dict:
-    """The free-running closed loop over DDS (recorder, MPC ahead, simulator; demo.fly_closed_loop) at
-    each real-time factor of ``--rt-factors``: the loop holds at a factor when the demo would call the
-    flight stabilised (demo.outcome: every period flew its own command, demo.not_flown_as_commanded,
-    and the error at the last boundary is below the initial one). Solve times depend on the machine
+    """The free-running closed loop over DDS (recorder, controller ahead, simulator; demo.fly_closed_loop)
+    at each real-time factor of ``--rt-factors``: the loop holds at a factor when the demo would call
+    the flight stabilised (demo.outcome: every period flew its own command, demo.not_flown_as_commanded,
+    and the error at the last boundary is below the initial one) and the simulator kept that pace
+    (PACE_TOLERANCE). Solve times depend on the machine
     and its load, so this is a measurement."""
     import tempfile
 
@@ -41,16 +55,20 @@ def realtime_section(args) -> dict:
             scenario = demo.demo_scenario(out, "paper", periods)
             run = demo.fly_closed_loop(out, scenario, periods, "paper", {"controller": controller}, rtf)
             flight = demo.analyse(out, scenario, periods, "paper", "paper")
-            held, _ = demo.outcome(flight.boundaries, flight.solves, flight.cmds, periods, run["sim_rc"], flight.late)
+            flown, _ = demo.outcome(flight.boundaries, flight.solves, flight.cmds, periods, run["sim_rc"], flight.late)
+            pace = achieved_pace(run["sim_log"])
+            held = flown and pace is not None and pace >= PACE_TOLERANCE * rtf  # the simulator kept the pace too
             errors = [b["error_controlled"] for b in flight.boundaries]
             times = [v["solve_time_s"] for v in flight.solves]
-            rows.append({"real_time_factor": rtf, "held": held, "late_periods": flight.late, "errors": errors,
+            rows.append({"real_time_factor": rtf, "held": held, "achieved_factor": pace, "late_periods": flight.late,
+                         "errors": errors,
                          "solve_time_median_s": float(np.median(times)) if times else None,
                          "solve_time_max_s": float(np.max(times)) if times else None,
                          "period_wall_s": float(flight.T / rtf)})
             loads.append(_load())
             r, last = rows[-1], next((e for e in reversed(errors) if e is not None), float("nan"))
-            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'}; period {r['period_wall_s']:.3f} s wall, solves median "
+            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'} (the simulator flew at {pace or float('nan'):.2f}x); "
+                  f"period {r['period_wall_s']:.3f} s wall, solves median "
                   f"{r['solve_time_median_s'] or float('nan'):.3f} s, max {r['solve_time_max_s'] or float('nan'):.3f} s; "
                   f"late periods {flight.late or 'none'}; error at the last boundary reached {last:.4f}", flush=True)
     held = [r["real_time_factor"] for r in rows if r["held"]]
