@@ -26,6 +26,8 @@ fwuav_mpc:
     periods: 0
     # answer one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
     ahead: false
+    # with ahead: answer this many periods ahead (2: a command has two periods of wall time, so one slow solve is still in time; the demo's free-running choice) (an integer in [1, 4])
+    ahead_periods: 1
     # threads of the compiled flight model in this process; 0: numba's default (one per core); 1 leaves the other cores to the simulator and the recorder in a free-running loop (an integer in [0, 256])
     kernel_threads: 0
     # prediction horizon [periods] (an integer in [1, 10])

@@ -65,6 +65,27 @@ def test_ahead_answers_the_first_boundary_then_the_next_period_from_its_predicti
     assert answer_all(s, setup) == []
 
 
+def test_two_ahead_answers_periods_0_to_2_first_then_p_plus_2_through_two_predicted_periods(orbit, setup):
+    """ahead = 2: boundary 0 is answered for periods 0, 1, 2 (each from the prediction through the
+    commands just sent), then boundary p for period p + 2, predicted through the commands of p and
+    p + 1, flown here period by period independently."""
+    s = AnswerSchedule(setup, periods=5, ahead=2)
+    T, x0 = setup.T_s, orbit.state0
+    s.on_boundary(0, 0.0, x0)
+    jobs = answer_all(s, setup)
+    assert [(j.period, j.t0_s) for j in jobs] == [(0, 0.0), (1, pytest.approx(T)), (2, pytest.approx(2 * T))]
+    x1 = flown(orbit, setup, x0, 0.0, knots_for(setup, 0))
+    x2 = flown(orbit, setup, BodyState.from_vector(x1), T, knots_for(setup, 1))
+    np.testing.assert_allclose(jobs[2].state.to_vector(), x2, rtol=0, atol=1e-12)
+    s.on_boundary(1, T, jobs[1].state)
+    (job,) = answer_all(s, setup)
+    x3 = flown(orbit, setup, BodyState.from_vector(x2), 2 * T, knots_for(setup, 2))
+    assert job.period == 3
+    np.testing.assert_allclose(job.state.to_vector(), x3, rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match=r"ahead: must be an integer in \[0, 4\], got 5"):
+        AnswerSchedule(setup, ahead=5)
+
+
 def test_ahead_drops_boundaries_whose_periods_have_begun_and_predicts_delta_zero_without_a_command(orbit, setup):
     """A solver that fell behind: boundaries 0..2 arrive before it looks. Only the newest counts; no
     command was sent for period 2, so the simulator flies Delta = 0 there, and so does the prediction."""

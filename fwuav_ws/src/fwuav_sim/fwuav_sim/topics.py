@@ -8,10 +8,11 @@ QoS (see docs/nodes.md, "Topics and QoS"):
   reliable, volatile, keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind
   loses nothing. The boundary state is the body state at each period boundary only (substep 0), what a
   controller needs: one message per period instead of every substep (docs/nodes.md);
-- command, controller status, markers, simulator info: reliable, transient-local, keep-last 1, so
-  no command is lost in the lock-step exchange (one command in flight per period) and a late joiner
-  receives the last one (a controller started after the simulator still gets its contract). A
-  command publisher must use this QoS: a volatile one never delivers to the simulator's reader.
+- command, controller status, markers, simulator info: reliable, transient-local, keep-last 1 (command
+  and status: 8, COMMAND_QOS), so no command is lost in the exchange (a controller ahead sends up to
+  N + 1 at once) and a late joiner receives the last ones (a controller started after the simulator
+  still gets its contract). A command publisher must be reliable and transient local: a volatile one
+  never delivers to the simulator's reader.
 """
 from __future__ import annotations
 
@@ -47,8 +48,13 @@ BODY_FRAME = "fwuav_body"
 
 STREAM_QOS = Qos(reliable=True, transient_local=False, depth=1000)
 LATCHED_QOS = Qos(reliable=True, transient_local=True, depth=1)
+#: Commands and statuses: latched too, but a controller answering ahead publishes up to this many at once
+#: (one boundary's answers: periods 0 .. N at the first one), and a reader keeping the last only would
+#: lose all but one of them.
+COMMAND_QOS = Qos(reliable=True, transient_local=True, depth=8)
 LATCHED = ("markers", "command", "controller_status", "simulator_info")
 QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for key in TOPICS}
+QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS)
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["/fwuav/", "/clock"]
 

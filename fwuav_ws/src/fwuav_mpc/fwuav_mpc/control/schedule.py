@@ -1,11 +1,13 @@
 """Which period the controller node answers next, and from which state (docs/model.md §8.3). No ROS.
 
 Lock-step: every period boundary the simulator publishes is answered from that measured state.
-One period ahead (``ahead``): the first boundary is answered from its measured state (the simulator
-waits for that command), and the boundary of period p is answered for period p + 1 from the state
-predicted by flying, from the measured state, the command sent for p, or Delta = 0 if none was
-sent (the simulator flies Delta = 0 then). Only the newest boundary matters ahead: older ones still
-queued are dropped, since their periods have begun.
+``ahead`` = N periods ahead (N >= 1): the first boundary is answered from its measured state (the
+simulator waits for that command) and for periods 1 .. N; after that, the boundary of period p is
+answered for period p + N, from the state predicted by flying, from the measured state, the
+commands sent for p .. p + N - 1 (Delta = 0 for a period none was sent for: the simulator flies
+Delta = 0 then). A command then has N periods of wall time minus one solve to arrive: with N = 2 a
+solve that once takes longer than a period is still in time. Only the newest boundary matters
+ahead: older ones still queued are dropped, since their periods have begun.
 
 Every measured boundary after the first is compared with its prediction from the boundary before
 it and the command sent for that period (``on_boundary`` returns the weighted distance
@@ -29,6 +31,8 @@ from fwuav_mpc.control.controller import ControlSetup
 #: A measured boundary farther than this from its prediction (weighted, as the MPC cost) was not flown
 #: as predicted: its period's command came late, or the simulator's model differs from the MPC's.
 PREDICTION_TOL = 1e-6
+#: The most periods ahead a node answers (AnswerSchedule ``ahead``).
+MAX_AHEAD = 4
 
 
 class Job(NamedTuple):
@@ -44,8 +48,11 @@ class AnswerSchedule:
     """The node calls ``on_boundary`` for every boundary state it receives, then solves each ``jobs()``
     item and reports the command it sent with ``sent(period, knots)`` before taking the next."""
 
-    def __init__(self, setup: ControlSetup, periods: int = 0, ahead: bool = False) -> None:
-        self.setup, self.periods, self.ahead = setup, periods, ahead
+    def __init__(self, setup: ControlSetup, periods: int = 0, ahead: int = 0) -> None:
+        """ahead: periods ahead, 0 lock-step (True counts as 1)."""
+        if not (isinstance(ahead, (bool, int)) and 0 <= int(ahead) <= MAX_AHEAD):
+            raise ParameterError(f"ahead: must be an integer in [0, {MAX_AHEAD}], got {ahead!r}")
+        self.setup, self.periods, self.ahead = setup, periods, int(ahead)
         self.commands: dict[int, np.ndarray] = {}  # period -> knots (6, N_s + 1) sent
         self.pending: list[tuple[int, float, BodyState]] = []
         self.previous: tuple[int, float, BodyState] | None = None  # the last measured boundary
@@ -61,7 +68,7 @@ class AnswerSchedule:
         predicted = self._prediction(period)
         self.previous = (period, t0_s, state)
         if self.ahead:
-            if self.wanted(period) or self.wanted(period + 1):
+            if any(self.wanted(q) for q in range(period, period + self.ahead + 1)):
                 self.pending = [(period, t0_s, state)]  # older boundaries' periods have begun
         elif self.wanted(period):
             self.pending.append((period, t0_s, state))
@@ -77,20 +84,24 @@ class AnswerSchedule:
             period, t0_s, state = self.pending.pop(0)
             if self.wanted(period) and (not self.ahead or not self.commands):
                 yield Job(period, t0_s, state)  # lock-step, or the first period ahead: the simulator waits
-            if self.ahead and self.wanted(period + 1):
-                yield self._ahead(period, t0_s, state)
+            for target in range(period + 1, period + self.ahead + 1):
+                if self.wanted(target):  # answered in order: each prediction flies the commands just sent
+                    yield self._ahead(period, t0_s, state, target)
 
     def _flown(self, period: int) -> np.ndarray:
         """The knots the simulator flies in ``period``: the command sent for it, else Delta = 0."""
         return self.commands.get(period, np.zeros((N_DELTA, self.setup.n_s + 1)))
 
-    def _ahead(self, period: int, t0_s: float, state: BodyState) -> Job:
-        """Period + 1 from its boundary predicted with the command of ``period`` (Delta = 0 if none)."""
-        nxt = period + 1
+    def _ahead(self, period: int, t0_s: float, state: BodyState, target: int) -> Job:
+        """``target`` from its boundary predicted by flying, from the boundary of ``period``, the commands
+        of ``period`` .. ``target`` - 1 (Delta = 0 where none was sent)."""
+        T = self.setup.T_s
         try:
-            return Job(nxt, t0_s + self.setup.T_s, self.setup.predict_boundary(state, t0_s, self._flown(period)))
+            for k in range(period, target):
+                state = self.setup.predict_boundary(state, t0_s + (k - period) * T, self._flown(k))
         except ParameterError as exc:
-            return Job(nxt, t0_s + self.setup.T_s, None, str(exc))
+            return Job(target, t0_s + (target - period) * T, None, str(exc))
+        return Job(target, t0_s + (target - period) * T, state)
 
     def _prediction(self, period: int) -> BodyState | None:
         """The boundary of ``period`` predicted (one rollout, as ``_ahead``) from the previous measured

@@ -41,7 +41,7 @@ from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup,
 from fwuav_mpc.control.realtime import RealTimeOptions
 from fwuav_mpc.control.registry import BUILT_IN, DEFAULT, make_controller
 from fwuav_mpc.control.problem import FORMULATIONS
-from fwuav_mpc.control.schedule import PREDICTION_TOL, AnswerSchedule
+from fwuav_mpc.control.schedule import MAX_AHEAD, PREDICTION_TOL, AnswerSchedule
 from fwuav_mpc.control.solver import SolverOptions
 
 #: The controller's setup (ControlSetup) and the node's own behaviour: every controller.
@@ -61,6 +61,8 @@ COMMON = [
     Param("ahead", False, "answer one period ahead, from the next boundary state predicted with the command "
           "sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each "
           "command before its period starts; docs/model.md §8.3"),
+    Param("ahead_periods", 1, "with ahead: answer this many periods ahead (2: a command has two periods of wall "
+          "time, so one slow solve is still in time; the demo's free-running choice)", (1, MAX_AHEAD)),
     Param("kernel_threads", 0, "threads of the compiled flight model in this process; 0: numba's default (one per "
           "core); 1 leaves the other cores to the simulator and the recorder in a free-running loop", (0, 256)),
 ]
@@ -140,7 +142,7 @@ class ControllerNode(Node):
         except Exception as exc:
             raise ParameterError(f"controller: {self.spec}: compute raised {type(exc).__name__}: {exc}") from None
         self.label = "mpc" if self.spec == "mpc" else "controller"
-        self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead"])
+        self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead_periods"] if v["ahead"] else 0)
         topic, msg_type = ros_io.TOPICS["boundary_state"]  # one message per period, not every substep
         self.create_subscription(msg_type, topic, self._on_boundary, ros_io.QOS["boundary_state"])
         topic, msg_type = ros_io.TOPICS["simulator_info"]
@@ -191,35 +193,42 @@ class ControllerNode(Node):
                           message=f"controller error ({type(exc).__name__}: {exc}): sending Delta = 0")
         return cmd, time.perf_counter() - t_start
 
-    def answer(self, period: int, t0_s: float, state: BodyState) -> None:
-        """Compute from the boundary state and publish the command and the status."""
+    def answer(self, period: int, t0_s: float, state: BodyState) -> tuple:
+        """Compute from the boundary state; the messages to publish (``publish``) and the log line."""
         cmd, wall = self.compute(period, t0_s, state)
         T = self.setup.T_s
         why = f"{cmd.message}; compute {wall:.3g} s = {wall / T:.3g} T"  # compute time / flapping period
         if period in self.gaps:  # was the previous command flown? (schedule.AnswerSchedule.on_boundary)
             why += f"; boundary {period} {self.gaps[period]:.3g} from its prediction"
-        self.pub["command"].publish(ros_io.command_message(period, t0_s, T, cmd.delta, cmd.cost, t0_s))
-        self.pub["controller_status"].publish(ros_io.status_message(period, t0_s, wall, cmd.iterations, cmd.cost,
-                                                                    cmd.cost_at_zero, cmd.success, why))
         self.schedule.sent(period, cmd.delta)
         cost = f"J {cmd.cost_at_zero:.4g} -> {cmd.cost:.4g} " if np.isfinite(cmd.cost) else ""
         horizon = f" ({cmd.horizon})" if cmd.horizon else ""
-        print(f"period {period}: {cost}in {wall:.2f} s, {cmd.iterations} iterations, max|Delta| "
-              f"{np.abs(cmd.delta).max():.3f} rad applied{horizon}, {'ok' if cmd.success else 'FALLBACK'}: {why}",
-              flush=True)
+        line = (f"period {period}: {cost}in {wall:.2f} s, {cmd.iterations} iterations, max|Delta| "
+                f"{np.abs(cmd.delta).max():.3f} rad applied{horizon}, {'ok' if cmd.success else 'FALLBACK'}: {why}")
+        return (ros_io.command_message(period, t0_s, T, cmd.delta, cmd.cost, t0_s),
+                ros_io.status_message(period, t0_s, wall, cmd.iterations, cmd.cost, cmd.cost_at_zero, cmd.success,
+                                      why), line)
+
+    def publish(self, answers: list[tuple]) -> None:
+        for command, status, line in answers:
+            self.pub["command"].publish(command)
+            self.pub["controller_status"].publish(status)
+            print(line, flush=True)
 
     def run(self, stop) -> int:
         print(f"{self.label} ready ({self.spec}{'' if self.spec in BUILT_IN else ', ' + type(self.controller).__name__})",
               flush=True)
         while not stop.requested:
             self.executor_.spin_once(timeout_sec=0.05)
-            for job in self.schedule.jobs():
+            answers = []  # one boundary's answers, published together: at the first boundary ahead the
+            for job in self.schedule.jobs():  # simulator starts on period 0's, and the others must be there
                 if stop.requested:
                     break
                 if job.state is None:
                     print(f"{self.label}: period {job.period} not answered ahead: {job.why}", flush=True)
                 else:
-                    self.answer(job.period, job.t0_s, job.state)
+                    answers.append(self.answer(job.period, job.t0_s, job.state))
+            self.publish(answers)
         return 0
 
 

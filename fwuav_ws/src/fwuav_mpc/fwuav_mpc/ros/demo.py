@@ -73,10 +73,12 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     rec = NodeProcess("fwuav_sim.ros.record_node", {"output": str(out / "bag")}, env, logs / "record.log")
     free = real_time_factor > 0
     log = "mpc.log" if mpc_params.get("controller", "mpc") == "mpc" else "controller.log"
-    # free-running, the controller's compiled model keeps to one thread: the simulator and the recorder
-    # need the other core to hold the pace (docs/mpc.md#the-real-time-mpc-rt-mpc)
+    # free-running, the controller answers two periods ahead (one slow solve is still in time) and its
+    # compiled model keeps to one thread: the simulator and the recorder need the other core to hold the
+    # pace (docs/mpc.md#the-real-time-mpc-rt-mpc)
     mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": REFERENCE[variant],
                                                         "variant": variant, "ahead": free,
+                                                        "ahead_periods": 2 if free else 1,
                                                         "kernel_threads": 1 if free else 0, **mpc_params},
                       env, logs / log)
     procs = [rec, mpc]
