@@ -1,6 +1,6 @@
 """The real-time MPC: a nonlinear MPC on the boundary-to-boundary (Poincaré) map of the hover
-orbit, solved every period by a fixed amount of work that fits in one period (docs/mpc.md#the-real-time-mpc-rt-mpc).
-No ROS.
+orbit, solved every period by a fixed amount of work that fits in one period
+(docs/mpc.md#the-real-time-mpc-rt-mpc). No ROS.
 
 The problem (``BoundaryProblem``), at a boundary with tangent error dx_0 (poincare.py):
 
@@ -15,21 +15,23 @@ every direction in which Delta moves the next boundary to first order at the orb
 directions only bend the flight inside the period, which the boundary cost does not see.
 
 The solve (``solve``), a fixed budget of one-period rollouts, no clock (every answer is the same
-on any machine at any load):
+on any machine at any load, with any number of kernel threads):
 1. starts: c = V^T (-K dx_0) (the linear Poincaré feedback, K = least_squares_gain with this lam),
    half of it, and 0, flown as one batch; the lowest J is the first iterate;
-2. Jacobian: forward differences of e_1 along the k columns of V at the iterate, one batch of k;
+2. Jacobian: M = B V, the orbit's (no rollouts; ``jacobian="difference"``: forward differences of
+   e_1 along the k columns of V at the first iterate, one batch of k);
 3. at most ``iterations`` Gauss-Newton steps d = -(M^T W^2 M + lam I)^-1 (M^T W^2 e_1 + lam c),
    each flying the step lengths STEP_LENGTHS as one batch; the best is taken if it lowers J and M
-   is updated by Broyden's rank-one formula; the first step that lowers nothing ends the solve.
-At most 3 + k + len(STEP_LENGTHS) x iterations rollouts: 30 with the defaults.
+   is updated by Broyden's rank-one formula; a step that lowers nothing, or J by less than rtol,
+   ends the solve.
+At most 3 + len(STEP_LENGTHS) x iterations rollouts (+ k with differences): 12 with the defaults.
 
 Why this and not the paper's two-period descent (control/solver.py): with its boundaries weighting
 that cost sees almost only the boundary states, so one period of horizon loses little; the
-Jacobian is cheap because the 12 directions are known in advance and flown as one batch; and lam
-sets the step to what one period can do without leaving the region where the map is smooth
-(docs/mpc.md: lam = 0.01 reaches lower errors from the paper's state but leaves the envelope in
-30 % of the campaign's smallest perturbations).
+derivative comes from the orbit and Broyden corrects it inside a solve, in the 12 directions that
+matter; and lam sets the step to what one period can do without leaving the region where the map
+is smooth (docs/mpc.md#the-real-time-mpc-rt-mpc: lam = 0.01 reaches lower errors from the paper's
+state but stabilises fewer of the campaign's perturbations, lam = 0.1 the reverse).
 """
 from __future__ import annotations
 
