@@ -202,7 +202,7 @@ def test_outcome_rules():
 
 def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_time(tmp_path, ros_env):
     """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, ~20x a solve of this small budget,
-    one descent): the MPC solves one period ahead from the boundary it predicts, the
+    one descent): the MPC solves two periods ahead from the boundary it predicts, the
     simulator runs free after the first command, every period flies its own command (flown again
     offline from the recorded states), and the boundary errors are those of the in-process lock-step
     loop with the same solver settings."""
@@ -231,15 +231,17 @@ def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_ti
 
 
 def test_free_running_loop_too_fast_for_the_solver_says_so(tmp_path, ros_env):
-    """--real-time-factor 5 (17 ms of wall time per period): the commands solved ahead arrive after
-    their periods began; the simulator flies those with Delta = 0 and the demo names them and fails."""
+    """--real-time-factor 5 (17 ms of wall time per period) with the two-period MPC (1-2 s per solve):
+    periods 0-2 are answered at the first boundary, which the simulator waits at, and published together;
+    period 3's command, solved from boundary 1, arrives after its period began; the simulator flies it
+    with Delta = 0 and the demo names it and fails."""
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--controller", "mpc", "--periods", "2", "--real-time-factor", "5")
+    run = demo(out, ros_env, "--controller", "mpc", "--periods", "4", "--real-time-factor", "5")
     assert run.returncode == 1, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
-    assert summary["outcome"] == "not stabilised" and summary["periods_flown_without_their_command"] == [1]
-    assert any("period 1: its command arrived after the period began" in r for r in summary["outcome_reasons"])
-    assert "period 1: no command at its start (free-running)" in (out / "logs" / "sim.log").read_text()
+    assert summary["outcome"] == "not stabilised" and summary["periods_flown_without_their_command"] == [3]
+    assert any("period 3: its command arrived after the period began" in r for r in summary["outcome_reasons"])
+    assert "period 3: no command at its start (free-running)" in (out / "logs" / "sim.log").read_text()
 
 
 def test_the_default_demo_flies_the_real_time_mpc_as_in_process(tmp_path, ros_env):

@@ -42,6 +42,11 @@ SIXTH_CONTROL = {name: sixth for name, (sixth, _, _) in FORMULATIONS.items()}
 INITIAL = "paper_initial"
 
 
+#: Free-running, how many periods ahead the controller node answers (controller_node ahead_periods): a
+#: command then has that many periods of wall time, so one slow solve is still in time.
+FREE_RUNNING_LEAD = 2
+
+
 def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
@@ -66,7 +71,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     """Recorder, controller node and simulator processes; returns the exit code and log of the
     simulator. ``mpc_params``: the controller node's parameters (``controller``: the MPC by default).
     real_time_factor 0: lock-step; > 0: the simulator runs free at that pace after the first period's
-    command and the controller answers one period ahead (docs/model.md §8.3)."""
+    command and the controller answers FREE_RUNNING_LEAD periods ahead (docs/model.md §8.3)."""
     env = loopback_env(_domain())
     logs = out / "logs"
     logs.mkdir(parents=True)
@@ -78,7 +83,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     # pace (docs/mpc.md#the-real-time-mpc-rt-mpc)
     mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": REFERENCE[variant],
                                                         "variant": variant, "ahead": free,
-                                                        "ahead_periods": 2 if free else 1,
+                                                        "ahead_periods": FREE_RUNNING_LEAD if free else 1,
                                                         "kernel_threads": 1 if free else 0, **mpc_params},
                       env, logs / log)
     procs = [rec, mpc]
@@ -274,7 +279,8 @@ def _run(args, out: Path, periods: int, controller: str) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC"}.get(controller, f"controller {controller}")
-    mode = f"simulator free-running at {rtf:g}x real time, {who} one period ahead" if rtf > 0 else f"{who} in lock-step"
+    mode = (f"simulator free-running at {rtf:g}x real time, {who} {FREE_RUNNING_LEAD} periods ahead" if rtf > 0
+            else f"{who} in lock-step")
     print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
           f"output {out}", flush=True)
     mpc_params = {k: v for k, v in (("controller", controller), ("time_budget_s", args.time_budget),
