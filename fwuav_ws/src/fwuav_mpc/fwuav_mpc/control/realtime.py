@@ -47,6 +47,7 @@ from fwuav_sim.model.state import BodyState
 from fwuav_mpc.control.controller import Boundary, Command, Controller, ControlSetup
 from fwuav_mpc.control.poincare import (TANGENT_WEIGHTS, cached_jacobians, least_squares_gain, next_boundary,
                                         tangent_error)
+from fwuav_mpc.control.solver import broyden
 
 #: The step lengths flown as one batch at every Gauss-Newton iteration.
 STEP_LENGTHS = (1.0, 0.5, 0.25)
@@ -186,7 +187,7 @@ def solve(problem: BoundaryProblem, options: RealTimeOptions, state: BodyState, 
             why = "converged (no step length lowers J)"
             break
         dc, de = C[i] - c, E[i] - e
-        M = M + np.outer(de - M @ dc, dc) / float(dc @ dc)  # Broyden: M dc = de
+        M = broyden(M, dc, de)  # M dc = de
         decrease = (J_cur - float(J[i])) / J_cur
         c, e, J_cur, steps = C[i], E[i], float(J[i]), steps + 1
         if decrease < options.rtol:
