@@ -24,7 +24,7 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.scenario import REFERENCE, Scenario, load_scenario, with_variant
-from fwuav_sim.tracking import W_X
+from fwuav_sim.tracking import W_X, reference_rows
 
 from fwuav_mpc.control.problem import first_period_knots, problem_from, shifted
 from fwuav_mpc.control.solver import MpcSolver, SolverOptions
@@ -115,8 +115,7 @@ class ControlSetup:
     @cached_property
     def X_ref(self) -> np.ndarray:
         """(substeps_per_period, 18) the reference at every substep of one period (row 0: a boundary)."""
-        tr = simulate(self.orbit.model, self.orbit.kinematics, self.orbit.state0, 1, self.substeps_per_period)
-        return tr.rows_of(0).to_vector()[: self.substeps_per_period]
+        return reference_rows(self.orbit, self.substeps_per_period)
 
     def boundary(self, period: int, t_s: float, state: BodyState) -> "Boundary":
         """The Boundary a controller is given at the start of ``period``."""
