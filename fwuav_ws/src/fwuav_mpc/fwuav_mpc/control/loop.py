@@ -11,18 +11,19 @@ from typing import NamedTuple
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 
-from fwuav_mpc.control.controller import Command, ControlSetup, compute_checked
+from fwuav_mpc.control.controller import Boundary, Command, ControlSetup, compute_checked
 
 
 class Flight(NamedTuple):
     """One closed-loop flight: the weighted error at every boundary reached (periods_flown + 1
-    values), each period's command and compute wall time [s], and why it stopped early (None:
-    it flew every period)."""
+    values), each period's command and compute wall time [s], why it stopped early (None: it flew
+    every period), and the boundary each command answered (what DAgger labels, studies/train.py)."""
 
     errors: list[float]
     commands: list[Command]
     compute_s: list[float]
     status: str | None
+    boundaries: list[Boundary]
 
     @property
     def periods_flown(self) -> int:
@@ -46,9 +47,10 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> 
     setup: ControlSetup = controller.setup
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, sim_settings(setup))
-    errors, commands, compute_s, status = [setup.weighted_error(session.state)], [], [], None
+    errors, commands, compute_s, status, boundaries = [setup.weighted_error(session.state)], [], [], None, []
     for _ in range(periods):
         boundary = setup.boundary(session.period_index, session.period_start_s, session.state)
+        boundaries.append(boundary)
         t0 = time.perf_counter()
         command = compute_checked(controller, boundary)
         compute_s.append(time.perf_counter() - t0)
@@ -58,4 +60,4 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> 
             status = f"period {out.period_index}: {out.status}"
             break
         errors.append(setup.weighted_error(session.state))
-    return Flight(errors, commands, compute_s, status)
+    return Flight(errors, commands, compute_s, status, boundaries)

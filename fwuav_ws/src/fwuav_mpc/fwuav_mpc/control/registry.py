@@ -13,10 +13,12 @@ from fwuav_sim.model.params import ParameterError
 
 from fwuav_mpc.control.controller import (Controller, ControllerError, ControlSetup, MpcController, OpenLoop, one_line,
                                           compute_checked)
+from fwuav_mpc.control.learned import LearnedController
 from fwuav_mpc.control.realtime import RealTimeMpc
 
 #: The controllers named by a word; any other is MODULE:CLASS or path/to/file.py:CLASS.
-BUILT_IN: dict[str, type] = {"mpc": MpcController, "open-loop": OpenLoop, "rt-mpc": RealTimeMpc}
+BUILT_IN: dict[str, type] = {"mpc": MpcController, "open-loop": OpenLoop, "rt-mpc": RealTimeMpc,
+                             "learned": LearnedController}
 #: The controller of the demo, the campaign and the controller node when none is named: the real-time MPC,
 #: which meets every floor of the two-period descent (mpc) at one period of compute (docs/mpc.md).
 DEFAULT = "rt-mpc"

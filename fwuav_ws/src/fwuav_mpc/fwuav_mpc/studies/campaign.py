@@ -184,14 +184,15 @@ def perturbation(seed: int, run_id: int, block_sizes, scale: float) -> np.ndarra
 _CACHE: dict = {}
 
 
-def _setup(cfg: CampaignConfig):
-    """The controllers' setup of a campaign: the variant's reference orbit at its own substeps."""
+def plant(variant: str):
+    """(reference orbit, the controllers' setup) of a campaign or a training (studies/train.py): the
+    variant's reference orbit at its own substeps."""
     from fwuav_sim.scenario import load_scenario
 
     from fwuav_mpc.control.controller import ControlSetup
 
-    orbit = load_scenario(REFERENCE[cfg.variant])
-    return orbit, ControlSetup(reference=REFERENCE[cfg.variant], variant=cfg.variant,
+    orbit = load_scenario(REFERENCE[variant])
+    return orbit, ControlSetup(reference=REFERENCE[variant], variant=variant,
                                substeps_per_period=orbit.substeps_per_period)
 
 
@@ -203,7 +204,7 @@ def _controller(cfg: CampaignConfig):
         from fwuav_mpc.control.registry import make_controller
         from fwuav_mpc.control.solver import SolverOptions
 
-        orbit, setup = _setup(cfg)
+        orbit, setup = plant(cfg.variant)
         options = {}
         if cfg.controller == "mpc":
             options = {"weighting": cfg.weighting,
@@ -223,7 +224,7 @@ def check_controller(cfg: CampaignConfig) -> None:
     from fwuav_mpc.control.registry import dry_run
 
     try:
-        dry_run(cfg.controller, _setup(cfg)[1])
+        dry_run(cfg.controller, plant(cfg.variant)[1])
     except ControllerError as exc:
         raise CampaignError(f"--controller {exc}") from None
 
