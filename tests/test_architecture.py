@@ -111,6 +111,22 @@ def test_the_ros_users_are_the_nodes_and_their_adapters():
     assert {"fwuav_sim.ros.sim_node", "fwuav_sim.ros.messages", "fwuav_mpc.ros.controller_node"} <= users
 
 
+#: The learning library and its helpers: imported by the training alone (docs/learned.md).
+LEARNING_MODULES = re.compile(r"^(sklearn|threadpoolctl|joblib|torch)(\.|$)")
+LEARNING_USERS = {"fwuav_mpc.studies.train"}
+
+
+@pytest.mark.parametrize("path", _all_modules(), ids=_rel)
+def test_the_learning_library_is_imported_by_the_training_alone(path):
+    """The learned controller evaluates its network in numpy: no controller, node or campaign imports
+    scikit-learn; ./fwuav train does (studies/train.py)."""
+    found = sorted(m for m in _imports(path) if LEARNING_MODULES.match(m))
+    if _dotted(path) in LEARNING_USERS:
+        assert found, "the training no longer imports the learning library: update LEARNING_USERS"
+    else:
+        assert not found, f"{_rel(path)} imports {found}: only {', '.join(LEARNING_USERS)} may"
+
+
 def _upward(path: Path) -> list[str]:
     """The modules ``path`` imports from a layer above its own (or not allowed to it)."""
     here = _dotted(path)

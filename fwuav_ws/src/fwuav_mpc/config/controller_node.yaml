@@ -5,10 +5,11 @@
 # A -p name:=value (or a ./fwuav option) after the file wins; decimal parameters also take
 # whole numbers (20 = 20.0). An unknown name, a wrong type or a value out of range stops the
 # node with exit status 2 and a message naming the parameter and what it accepts.
-# The MPC's own settings (horizon_periods to seed) apply to controller mpc only, the rt_* ones to rt-mpc only.
+# The MPC's own settings (horizon_periods to seed) apply to controller mpc only, the rt_* ones to rt-mpc only,
+# policy to learned only.
 fwuav_controller:
   ros__parameters:
-    # the controller: rt-mpc | mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
+    # the controller: rt-mpc | mpc | learned | open-loop | MODULE:CLASS | path/to/file.py:CLASS (docs/controllers.md) (a string)
     controller: rt-mpc
     # hover-orbit scenario: reference X_d and hover kinematics (a string)
     reference: hover_abdomen
@@ -56,3 +57,5 @@ fwuav_controller:
     rt_lam: 0.03
     # first Jacobian of a solve: orbit (the map's at the orbit, no rollouts) | difference (forward differences, 12 rollouts more) (a string)
     rt_jacobian: orbit
+    # the policy file (.npz, made by ./fwuav train); empty: the shipped policy for the paper's closed loop. A policy trained for another plant is refused, naming the difference (a string)
+    policy: ""

@@ -46,8 +46,8 @@ from fwuav_mpc.control.solver import SolverOptions
 
 #: The controller's setup (ControlSetup) and the node's own behaviour: every controller.
 COMMON = [
-    Param("controller", "rt-mpc", "the controller: rt-mpc | mpc | open-loop | MODULE:CLASS | path/to/file.py:CLASS "
-          "(docs/controllers.md)"),
+    Param("controller", "rt-mpc", "the controller: rt-mpc | mpc | learned | open-loop | MODULE:CLASS | "
+          "path/to/file.py:CLASS (docs/controllers.md)"),
     Param("reference", "hover_abdomen", "hover-orbit scenario: reference X_d and hover kinematics"),
     Param("variant", "", "aerodynamic variant of the plant (paper | consistent); empty: the reference's"),
     Param("substeps_per_period", 100, "the simulator's integrator steps per period (the prediction model's)",
@@ -74,6 +74,11 @@ RT_MPC = [
     Param("rt_jacobian", "orbit", "first Jacobian of a solve: orbit (the map's at the orbit, no rollouts) | "
           "difference (forward differences, 12 rollouts more)"),
 ]
+#: The learned controller's policy (controller learned only; control/learned.py, docs/learned.md).
+LEARNED = [
+    Param("policy", "", "the policy file (.npz, made by ./fwuav train); empty: the shipped policy for the paper's "
+          "closed loop. A policy trained for another plant is refused, naming the difference"),
+]
 #: The MPC's own settings (controller mpc only; the other controllers ignore them).
 MPC = [
     Param("horizon_periods", 2, "prediction horizon [periods]", (1, 10)),
@@ -93,7 +98,7 @@ MPC = [
           (0, 100)),
     Param("seed", 0, "seed of the perturbed starts (with the period index)", (0, 2**31 - 1)),
 ]
-PARAMS = COMMON + MPC + RT_MPC
+PARAMS = COMMON + MPC + RT_MPC + LEARNED
 #: The simulator contract's fields (SimulatorInfo) that must equal this node's setup.
 CONTRACT = ("reference", "variant", "substeps_per_period", "n_s", "sixth_control", "delta_rates")
 
@@ -107,9 +112,11 @@ def setup_of(v: dict) -> ControlSetup:
 
 def options_of(v: dict) -> dict:
     """The constructor options of the controller named by the parameters (the MPC's or the real-time MPC's
-    settings; none for any other controller)."""
+    settings, the learned controller's policy; none for any other controller)."""
     if v["controller"] == "rt-mpc":
         return {"options": RealTimeOptions(iterations=v["rt_iterations"], lam=v["rt_lam"], jacobian=v["rt_jacobian"])}
+    if v["controller"] == "learned":
+        return {"policy": v["policy"] or None}
     if v["controller"] != "mpc":
         return {}
     return {"formulation": v["formulation"], "weighting": v["weighting"], "horizon_periods": v["horizon_periods"],

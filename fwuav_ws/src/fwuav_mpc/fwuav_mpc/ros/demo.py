@@ -230,14 +230,15 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 
-def check_controller(spec: str, variant: str, formulation: str, delta_rates: str = "") -> str:
+def check_controller(spec: str, variant: str, formulation: str, delta_rates: str = "", policy: str | None = None) -> str:
     """The controller spec as the node gets it (a file path made absolute), after a dry run of a
-    controller of the user's in this process (controller.dry_run): ControllerError in one line."""
+    controller of the user's in this process (controller.dry_run; the learned controller is built with
+    ``policy``, so a policy for another plant is refused here): ControllerError in one line."""
     where, sep, name = spec.rpartition(":")
     if sep and (where.endswith(".py") or "/" in where):
         spec = f"{Path(where).expanduser().resolve()}:{name}"
     dry_run(spec, ControlSetup(reference=REFERENCE[variant], variant=variant, sixth_control=SIXTH_CONTROL[formulation],
-                               delta_rates=delta_rates))
+                               delta_rates=delta_rates), **({"policy": policy} if spec == "learned" else {}))
     return spec
 
 
@@ -258,10 +259,16 @@ def main(args) -> int:
         print(f"fwuav demo: {', '.join(given)}: the two-period MPC's settings, for --controller mpc only "
               f"(the controller is {spec})", file=sys.stderr)
         return 2
+    policy = getattr(args, "policy", None)
+    if policy is not None and spec != "learned":
+        print(f"fwuav demo: --policy: the learned controller's policy, for --controller learned only (the controller "
+              f"is {spec})", file=sys.stderr)
+        return 2
+    policy = str(Path(policy).expanduser().resolve()) if policy else None
     try:  # a new or empty folder; a non-empty one is refused before any work (docs/commands.md, outputs), as a
         check_demo_folder(out, bool(getattr(args, "force", False)))  # controller that fails its first period
         controller = check_controller(spec, args.variant, formulation,
-                                      getattr(args, "delta_rates", None) or "")
+                                      getattr(args, "delta_rates", None) or "", policy)
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
         return 2
@@ -270,15 +277,16 @@ def main(args) -> int:
         return 2
     out.mkdir(parents=True, exist_ok=True)
     try:
-        return _run(args, out, periods, controller)
+        return _run(args, out, periods, controller, policy)
     except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
         return interrupted(out, periods)
 
 
-def _run(args, out: Path, periods: int, controller: str) -> int:
+def _run(args, out: Path, periods: int, controller: str, policy: str | None = None) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
-    who = {"mpc": "MPC", "rt-mpc": "real-time MPC"}.get(controller, f"controller {controller}")
+    who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,
+                                                                                       f"controller {controller}")
     mode = (f"simulator free-running at {rtf:g}x real time, {who} {FREE_RUNNING_LEAD} periods ahead" if rtf > 0
             else f"{who} in lock-step")
     print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
@@ -290,7 +298,8 @@ def _run(args, out: Path, periods: int, controller: str) -> int:
                                     ("weighting", getattr(args, "weighting", None)),
                                     ("extra_starts", getattr(args, "extra_starts", None)),
                                     ("seed", getattr(args, "seed", None)),
-                                    ("delta_rates", getattr(args, "delta_rates", None))) if v is not None}
+                                    ("delta_rates", getattr(args, "delta_rates", None)),
+                                    ("policy", policy)) if v is not None}
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"))
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)

@@ -220,3 +220,48 @@ def gym_section(args) -> dict:
           f"{N * T / batch:.1f} s of flight per s)")
     print(f"  load average before / after: {' | '.join(loads)}")
     return out
+
+
+def learned_section(args) -> dict:
+    """The learned controller's inference (control/learned.py): the network alone (``forward`` on one
+    boundary, plain numpy), one whole ``compute`` (tangent error, network, knots) and the network on a
+    batch of boundaries, each the median over ``--repeats`` timings of many calls. A measurement, not a test."""
+    import time
+
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.learned import LearnedController, forward
+    from fwuav_mpc.control.poincare import tangent_error
+
+    repeats, n_calls, N = int(getattr(args, "repeats", 7)), 2000, int(getattr(args, "batch", 128))
+    setup = ControlSetup()
+    controller = LearnedController(setup, getattr(args, "policy", None))
+    policy = controller.policy
+    boundary = setup.boundary(0, 0.0, load_scenario("paper_initial").state0)
+    dx = tangent_error(setup, boundary.state)
+    DX = np.repeat(dx, N, axis=0) * np.linspace(0.0, 1.0, N)[:, None]
+    widths = " -> ".join(str(W.shape[1]) for W in policy.weights)
+    print(f"\nLearned controller: policy {policy.meta.get('command', '?')!r} ({policy.parameters} parameters, "
+          f"12 -> {widths}, {policy.activation}); T = {setup.T_s * 1e3:.1f} ms; median of {repeats} x {n_calls} calls")
+    loads = [_load()]
+
+    def per_call(fn) -> float:
+        fn()
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for _ in range(n_calls):
+                fn()
+            times.append((time.perf_counter() - t0) / n_calls)
+        return float(np.median(times))
+
+    net = per_call(lambda: forward(policy, dx))
+    whole = per_call(lambda: controller.compute(boundary))
+    batch = per_call(lambda: forward(policy, DX)) / N
+    loads.append(_load())
+    print(f"  the network on one boundary (numpy): {net * 1e6:.1f} us ({setup.T_s / net:.0f}x faster than a period)")
+    print(f"  compute() per period (tangent error + network + knots): {whole * 1e6:.1f} us "
+          f"({setup.T_s / whole:.0f}x faster than a period; floor 1 ms, goal 20 us)")
+    print(f"  the network on a batch of {N} boundaries: {batch * 1e6:.2f} us per boundary")
+    print(f"  load average before / after: {' | '.join(loads)}")
+    return {"T_s": setup.T_s, "parameters": policy.parameters, "network_s": net, "compute_s": whole,
+            f"batch{N}_network_s_per_boundary": batch, "loadavg": loads}

@@ -76,7 +76,8 @@ class CampaignConfig:
     mpc_iterations: int
     weighting: str = WEIGHTINGS[0]  #: the MPC cost's knot weights (problem.py)
     mpc_solver: str = ""  #: the MPC's SolverOptions or the real-time MPC's RealTimeOptions as sorted JSON (solver_settings)
-    controller_source: str = ""  #: sha256 of a MODULE:CLASS / file.py:CLASS controller's file ("" built in)
+    controller_source: str = ""  #: sha256 of a MODULE:CLASS / file.py:CLASS controller's file or of the learned policy ("" built in)
+    policy: str = ""  #: the learned controller's policy file ("" the shipped one, or another controller)
 
     def to_json(self) -> dict:
         d = asdict(self)
@@ -143,13 +144,31 @@ def controller_spec(spec: str) -> tuple[str, str]:
     return spec, hashlib.sha256(Path(source).read_bytes()).hexdigest() if source else ""
 
 
+def policy_source(controller: str, policy: str | None) -> tuple[str, str]:
+    """(the policy file made absolute or "", sha256 of the policy the learned controller flies, the shipped
+    one when none is given); CampaignError for --policy with another controller or a missing file."""
+    if controller != "learned":
+        if policy:
+            raise CampaignError(f"--policy: the learned controller's policy, for --controller learned only "
+                                f"(the controller is {controller})")
+        return "", ""
+    from fwuav_mpc.control.learned import SHIPPED_POLICY
+
+    path = Path(policy).expanduser().resolve() if policy else SHIPPED_POLICY
+    if not path.is_file():
+        raise CampaignError(f"--policy {policy}: no such file")
+    return (str(path) if policy else ""), hashlib.sha256(path.read_bytes()).hexdigest()
+
+
 def make_config(preset: str, scales=None, periods: int = 12, controller: str = "rt-mpc", variant: str = "paper",
                 seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
-                weighting: str = WEIGHTINGS[0]) -> CampaignConfig:
+                weighting: str = WEIGHTINGS[0], policy: str | None = None) -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
     if preset not in PRESETS:
         raise CampaignError(f"--preset {preset!r}: unknown (known: {', '.join(PRESETS)})")
     controller, source = controller_spec(controller)
+    policy, policy_sha = policy_source(controller, policy)
+    source = source or policy_sha
     if variant not in REFERENCE:
         raise CampaignError(f"--variant {variant!r}: expected one of {', '.join(REFERENCE)}")
     scales = tuple(float(s) for s in (PRESETS[preset].scales if not scales else scales))
@@ -171,7 +190,7 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
                           float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations),
-                          source)
+                          source, policy)
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
@@ -199,7 +218,7 @@ def plant(variant: str):
 def _controller(cfg: CampaignConfig):
     """(reference orbit, controller) per worker process, built once per campaign setting; the MPC
     from the campaign's recorded solver settings (solver_settings). Reset before every run."""
-    key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver)
+    key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver, cfg.policy, cfg.controller_source)
     if key not in _CACHE:
         from fwuav_mpc.control.registry import make_controller
         from fwuav_mpc.control.solver import SolverOptions
@@ -213,6 +232,8 @@ def _controller(cfg: CampaignConfig):
             from fwuav_mpc.control.realtime import RealTimeOptions
 
             options = {"options": RealTimeOptions(**json.loads(cfg.mpc_solver))}
+        elif cfg.controller == "learned":
+            options = {"policy": cfg.policy or None}
         _CACHE[key] = (orbit, make_controller(cfg.controller, setup, **options))
     return _CACHE[key]
 
@@ -224,7 +245,7 @@ def check_controller(cfg: CampaignConfig) -> None:
     from fwuav_mpc.control.registry import dry_run
 
     try:
-        dry_run(cfg.controller, plant(cfg.variant)[1])
+        dry_run(cfg.controller, plant(cfg.variant)[1], **({"policy": cfg.policy or None} if cfg.controller == "learned" else {}))
     except ControllerError as exc:
         raise CampaignError(f"--controller {exc}") from None
 

@@ -41,6 +41,12 @@ EXPERTS = ("rt-mpc", "mpc")
 #: What a training folder holds: its settings, the labels per round and flight, the policy after each
 #: round, the final policy and the report.
 CONFIG, LABELS, ROUNDS, POLICY, REPORT = "train.json", "labels", "rounds", "policy.npz", "training.json"
+#: What the fit's loss compares: 'effect', the first-order effect of the knots on the next boundary,
+#: W B u in the directions of the orbit's singular vectors, each weighted by max(s_i, EFFECT_FLOOR)
+#: (fit_network); 'knots', the 54 knot values themselves.
+TARGETS = ("effect", "knots")
+#: The smallest weight of a direction in the 'effect' loss: s_1 / 25 of the orbit's W B (s_1 = 535).
+EFFECT_FLOOR = 20.0
 #: A flight is stabilised when its weighted error at the last boundary is at most this (the campaign's default).
 TOLERANCE = 0.05
 
@@ -62,10 +68,12 @@ class TrainConfig:
     scales: tuple[float, ...] = ()  #: () = the preset's
     variant: str = "paper"
     expert: str = "rt-mpc"
+    expert_lam: float = 0.3  #: the rt-mpc expert's lam (RealTimeOptions.lam); its other settings are the defaults
     hidden: tuple[int, ...] = (64, 64)
     activation: str = "tanh"
-    alpha: float = 1e-4  #: L2 penalty of the fit (on the scaled problem)
-    fit_iterations: int = 3000  #: L-BFGS iterations at most per fit: the fit's work budget
+    alpha: float = 0.1  #: L2 penalty of the fit (on the scaled problem)
+    fit_iterations: int = 1500  #: L-BFGS iterations at most per fit: the fit's work budget
+    targets: str = "effect"  #: what the fit's loss compares (TARGETS)
 
     def __post_init__(self) -> None:
         checks = [
@@ -78,10 +86,12 @@ class TrainConfig:
             ("--scales", all(math.isfinite(s) and s > 0 for s in self.scales), "finite numbers > 0"),
             ("--variant", self.variant in ("paper", "consistent"), "paper or consistent"),
             ("--expert", self.expert in EXPERTS, f"one of {', '.join(EXPERTS)}"),
+            ("--expert-lam", math.isfinite(self.expert_lam) and 0 < self.expert_lam <= 100, "a number in (0, 100]"),
             ("--hidden", len(self.hidden) >= 1 and all(isinstance(h, int) and 1 <= h <= 1024 for h in self.hidden),
              "one or more layer widths in [1, 1024]"),
             ("--activation", self.activation in ("tanh", "relu"), "tanh or relu"),
             ("--alpha", math.isfinite(self.alpha) and 0 <= self.alpha <= 10, "a number in [0, 10]"),
+            ("--targets", self.targets in TARGETS, f"one of {', '.join(TARGETS)}"),
             ("--fit-iterations", isinstance(self.fit_iterations, int) and 1 <= self.fit_iterations <= 100_000,
              "an integer in [1, 100000]"),
         ]
@@ -101,8 +111,17 @@ class TrainConfig:
     def to_json(self) -> dict:
         d = asdict(self)
         d["scales"], d["hidden"] = list(self.scales_used), list(self.hidden)
-        d["expert_settings"] = solver_settings(self.expert, 40)
+        d["expert_settings"] = self.expert_settings
         return d
+
+    @property
+    def expert_settings(self) -> str:
+        """The expert's settings as sorted JSON (campaign.solver_settings, with expert_lam for rt-mpc)."""
+        if self.expert != "rt-mpc":
+            return solver_settings(self.expert, 40)
+        from fwuav_mpc.control.realtime import RealTimeOptions
+
+        return json.dumps(asdict(RealTimeOptions(lam=self.expert_lam)), sort_keys=True)
 
 
 def config_from_json(d: dict) -> TrainConfig:
@@ -124,12 +143,14 @@ _EXPERT: dict = {}
 
 def _expert(cfg: TrainConfig):
     """(orbit, setup, expert controller) per worker process, built once."""
-    key = (cfg.variant, cfg.expert)
+    key = (cfg.variant, cfg.expert, cfg.expert_settings)
     if key not in _EXPERT:
+        from fwuav_mpc.control.realtime import RealTimeOptions
         from fwuav_mpc.control.registry import make_controller
 
         orbit, setup = plant(cfg.variant)
-        _EXPERT[key] = (orbit, setup, make_controller(cfg.expert, setup))
+        options = {"options": RealTimeOptions(**json.loads(cfg.expert_settings))} if cfg.expert == "rt-mpc" else {}
+        _EXPERT[key] = (orbit, setup, make_controller(cfg.expert, setup, **options))
     return _EXPERT[key]
 
 
@@ -234,38 +255,82 @@ def aggregate(out: Path, rounds: int, runs: int) -> tuple[np.ndarray, np.ndarray
     return np.concatenate([p["dx"] for p in parts]), np.concatenate([p["u"] for p in parts])
 
 
+def target_rms(policy: Policy, dx: np.ndarray, u: np.ndarray, cfg: TrainConfig) -> float:
+    """RMS of the fit's targets (targets_of) of policy(dx) against those of u: the loss the fit lowers
+    (without its penalty), in the targets' own units (the 'effect' targets: weighted error)."""
+    return float(np.sqrt(np.mean((targets_of(forward(policy, dx), cfg)[0] - targets_of(u, cfg)[0]) ** 2)))
+
+
 def imitation_rms(policy: Policy, dx: np.ndarray, u: np.ndarray) -> float:
     """RMS [rad] over samples and knots of policy(dx) - u: the imitation loss as it is reported."""
     return float(np.sqrt(np.mean((forward(policy, dx) - u) ** 2)))
 
 
-def fit(dx: np.ndarray, u: np.ndarray, cfg: TrainConfig, meta: dict, fit_iterations: int | None = None) -> Policy:
-    """The policy fitted to the labels (dx (N, 12) -> u (N, n_u)) with scikit-learn's MLPRegressor:
-    inputs scaled to zero mean and unit variance per coordinate, outputs to zero mean per knot and one
-    common scale (so the loss is the mean squared knot error in rad, rescaled), L2 penalty ``alpha``,
-    L-BFGS for at most ``fit_iterations`` iterations from weights drawn from ``seed``, one BLAS thread."""
+def effect_basis(cfg: TrainConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(V (n_u, 12), w (12,)): the right singular vectors of W B at the orbit (poincare.cached_jacobians)
+    and the weights max(s_i, EFFECT_FLOOR) of the 'effect' targets y = w o (V^T u)."""
+    from fwuav_mpc.control.poincare import TANGENT_WEIGHTS, cached_jacobians
+
+    _, setup = plant(cfg.variant)
+    _, B = cached_jacobians(setup)
+    _, s, Vt = np.linalg.svd(TANGENT_WEIGHTS[:, None] * B, full_matrices=False)
+    return Vt.T.copy(), np.maximum(s, EFFECT_FLOOR)
+
+
+def targets_of(u: np.ndarray, cfg: TrainConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(y (N, m), Q (m, n_u)): the fit's targets of the knots u (N, n_u) and the linear map back, u = y Q."""
+    if cfg.targets == "knots":
+        return u, np.eye(u.shape[1])
+    V, w = effect_basis(cfg)
+    return (u @ V) * w, (V / w).T
+
+
+def fit_network(dx: np.ndarray, u: np.ndarray, cfg: TrainConfig, fit_iterations: int | None = None):
+    """(the fitted scikit-learn MLPRegressor, (x_mean, x_scale), (y_mean, y_scale, Q)): inputs scaled to
+    zero mean and unit variance per coordinate; targets y (targets_of) to zero mean and one common scale,
+    so that the loss is the mean squared target error rescaled; L2 penalty ``alpha``; L-BFGS for at most
+    ``fit_iterations`` iterations (default cfg's) from weights drawn from ``seed``, on one BLAS thread.
+    The knots are u = (y_mean + y_scale * prediction) Q."""
     from sklearn.exceptions import ConvergenceWarning
     from sklearn.neural_network import MLPRegressor
     from threadpoolctl import threadpool_limits
 
+    y, Q = targets_of(u, cfg)
     x_mean, x_std = dx.mean(0), dx.std(0)
     x_scale = np.where(x_std > 1e-12, x_std, 1.0)
-    y_mean = u.mean(0)
-    y_std = float((u - y_mean).std())
-    y_scale = np.full(u.shape[1], y_std if y_std > 1e-12 else 1.0)
+    y_mean = y.mean(0)
+    y_std = float((y - y_mean).std())
+    y_scale = y_std if y_std > 1e-12 else 1.0
     iterations = fit_iterations or cfg.fit_iterations
     mlp = MLPRegressor(hidden_layer_sizes=cfg.hidden, activation=cfg.activation, solver="lbfgs", alpha=cfg.alpha,
                        max_iter=iterations, max_fun=10 * iterations, tol=0.0, random_state=cfg.seed)
     with threadpool_limits(limits=1), warnings.catch_warnings():
         warnings.simplefilter("ignore", ConvergenceWarning)  # the budget is iterations: reaching it is the plan
-        mlp.fit((dx - x_mean) / x_scale, (u - y_mean) / y_scale)
+        mlp.fit((dx - x_mean) / x_scale, (y - y_mean) / y_scale)
+    return mlp, (x_mean, x_scale), (y_mean, y_scale, Q)
+
+
+def policy_of(mlp, x_scaling, y_map, cfg: TrainConfig, meta: dict) -> Policy:
+    """The Policy of a fitted MLPRegressor: its layers, with the map back to the knots,
+    u = (y_mean + y_scale * (a W_L + b_L)) Q, folded into the last layer (W_L y_scale Q, (y_mean +
+    y_scale b_L) Q), so that the file holds plain layers and a unit output scaling."""
     import sklearn
 
-    meta = dict(meta, fit_iterations_done=int(mlp.n_iter_), learning_library=f"scikit-learn {sklearn.__version__}")
     _, setup = plant(cfg.variant)
-    return Policy(tuple(np.asarray(W, dtype=float) for W in mlp.coefs_),
-                  tuple(np.asarray(b, dtype=float) for b in mlp.intercepts_), cfg.activation, x_mean, x_scale,
-                  y_mean, y_scale, setup.X_ref[0].copy(), 0.2, meta)
+    y_mean, y_scale, Q = y_map
+    W = [np.asarray(a, dtype=float) for a in mlp.coefs_]
+    b = [np.asarray(a, dtype=float) for a in mlp.intercepts_]
+    W[-1], b[-1] = (W[-1] * y_scale) @ Q, (y_mean + y_scale * b[-1]) @ Q
+    n_u = Q.shape[1]
+    meta = dict(meta, fit_iterations_done=int(mlp.n_iter_), learning_library=f"scikit-learn {sklearn.__version__}")
+    return Policy(tuple(W), tuple(b), cfg.activation, *x_scaling, np.zeros(n_u), np.ones(n_u),
+                  setup.X_ref[0].copy(), 0.2, meta)
+
+
+def fit(dx: np.ndarray, u: np.ndarray, cfg: TrainConfig, meta: dict, fit_iterations: int | None = None) -> Policy:
+    """The policy fitted to the labels dx (N, 12) -> u (N, n_u) (fit_network, policy_of)."""
+    mlp, x_scaling, y_map = fit_network(dx, u, cfg, fit_iterations)
+    return policy_of(mlp, x_scaling, y_map, cfg, meta)
 
 
 def commit() -> str:
@@ -284,7 +349,7 @@ def commit() -> str:
 def provenance(cfg: TrainConfig, rounds: int, samples: int, command: str) -> dict:
     """The policy file's meta: the plant it is for, the expert, the data and how it was made."""
     _, setup = plant(cfg.variant)
-    return {**plant_of(setup), "expert": cfg.expert, "expert_settings": solver_settings(cfg.expert, 40),
+    return {**plant_of(setup), "expert": cfg.expert, "expert_settings": cfg.expert_settings,
             "training": {**cfg.to_json(), "rounds": rounds}, "samples": samples, "flights": rounds * cfg.runs_per_round,
             "seed": cfg.seed, "commit": commit(), "command": command}
 
@@ -372,6 +437,7 @@ def run_training(cfg: TrainConfig, out: Path, engine, hint: str, command: str) -
             save_policy(policy, path)
         rms, spread = imitation_rms(policy, dx, u), float(np.sqrt(np.mean((u - u.mean(0)) ** 2)))
         row.update({"aggregate_labels": int(len(u)), "imitation_rms_rad": rms, "label_spread_rms_rad": spread,
+                    f"target_rms_{cfg.targets}": target_rms(policy, dx, u, cfg),
                     "fit_iterations_done": policy.meta.get("fit_iterations_done"), "label_wall_s": t_label,
                     "fit_wall_s": time.perf_counter() - t0})
         report.append(row)

@@ -10,8 +10,9 @@ import argparse
 from fwuav_sim.verb import add_force, count, ranged
 
 NAME = "bench"
-HELP = "benchmark the flight model, the simulator node + recorder, the MPC, any controller and the Gymnasium env"
-SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "gym")
+HELP = ("benchmark the flight model, the simulator node + recorder, the MPC, any controller, the learned "
+        "controller's inference and the Gymnasium env")
+SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "learned", "gym")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -40,6 +41,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "side by side (rt-mpc, mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default rt-mpc mpc open-loop)")
     parser.add_argument("--controller-periods", type=count(1), default=6,
                         help="controllers section: periods per flight (default 6)")
+    parser.add_argument("--policy", metavar="FILE", default=None,
+                        help="learned section: the policy whose inference is timed (default: the shipped one)")
     parser.add_argument("--env-batch", type=count(1), default=128,
                         help="gym section: flights of the vector environment (default 128)")
     parser.add_argument("--memory-periods", type=count(0), default=1000,
@@ -56,7 +59,7 @@ def main(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from fwuav_mpc.ros.realtime_bench import realtime_section
-    from fwuav_mpc.studies.bench import controllers_section, gym_section, mpc_section
+    from fwuav_mpc.studies.bench import controllers_section, gym_section, learned_section, mpc_section
     from fwuav_sim.benchmark import model_section
     from fwuav_sim.outputs import OutputError, check_new_file
     from fwuav_sim.ros.bench_node import node_section
@@ -68,7 +71,7 @@ def main(args: argparse.Namespace) -> int:
             print(f"fwuav bench: {exc}", file=sys.stderr)
             return 2
     sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section,
-                "controllers": controllers_section, "gym": gym_section}
+                "controllers": controllers_section, "learned": learned_section, "gym": gym_section}
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}
     if args.json:

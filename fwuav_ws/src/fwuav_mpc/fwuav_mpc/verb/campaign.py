@@ -18,8 +18,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="perturbation scales, multiplying the preset's block sizes (default: the preset's)")
     parser.add_argument("--periods", type=int, default=12, help="flapping periods per run (default 12)")
     parser.add_argument("--controller", default="rt-mpc", metavar="SPEC",
-                        help="rt-mpc (default: the real-time MPC), mpc (the paper's two-period MPC), open-loop "
-                             "(Delta = 0), MODULE:CLASS or path/to/file.py:CLASS (docs/controllers.md)")
+                        help="rt-mpc (default: the real-time MPC), mpc (the paper's two-period MPC), learned (the "
+                             "network distilled from rt-mpc, docs/learned.md), open-loop (Delta = 0), MODULE:CLASS or "
+                             "path/to/file.py:CLASS (docs/controllers.md)")
+    parser.add_argument("--policy", metavar="FILE", help="with --controller learned: the policy file made by "
+                        "./fwuav train (default: the shipped policy; its sha256 is part of the campaign's settings)")
     parser.add_argument("--variant", default="paper", help="model variant: paper (default) or consistent")
     parser.add_argument("--seed", type=int, default=0, help="campaign seed; run r draws from SeedSequence([seed, r])")
     parser.add_argument("--preset", default="small", help="block sizes and default scales: small (default), "
@@ -56,7 +59,7 @@ def main(args: argparse.Namespace) -> int:
         if args.scheduler is not None:
             check_address(args.scheduler)
         cfg = make_config(args.preset, args.scales, args.periods, args.controller, args.variant, args.seed,
-                          args.tolerance, args.mpc_iterations, args.weighting)
+                          args.tolerance, args.mpc_iterations, args.weighting, args.policy)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         check_controller(cfg)

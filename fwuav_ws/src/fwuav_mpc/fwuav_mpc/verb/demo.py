@@ -40,8 +40,12 @@ delta_rates = one_of(DELTA_RATES)
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--controller", default="rt-mpc", metavar="SPEC",
                         help="the controller: rt-mpc (default: the real-time MPC), mpc (the paper's two-period "
-                             "MPC), open-loop, MODULE:CLASS or path/to/file.py:CLASS (docs/controllers.md); the MPC "
-                             "options below apply to mpc only")
+                             "MPC), learned (the network distilled from rt-mpc, docs/learned.md), open-loop, "
+                             "MODULE:CLASS or path/to/file.py:CLASS (docs/controllers.md); the MPC options below "
+                             "apply to mpc only")
+    parser.add_argument("--policy", metavar="FILE", default=None,
+                        help="with --controller learned: the policy file made by ./fwuav train (default: the shipped "
+                             "policy for the paper's closed loop)")
     parser.add_argument("--periods", type=ranged(int, 1, 1000), default=3,
                         help="flapping periods to fly, 1..1000 (default 3)")
     parser.add_argument("--max-iterations", type=ranged(int, 0, 10_000), default=None,

@@ -29,10 +29,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scales", type=float, nargs="+", metavar="S", help="perturbation scales (default: the preset's)")
     parser.add_argument("--variant", default="paper", help="model variant: paper (default) or consistent")
     parser.add_argument("--expert", default="rt-mpc", help="the controller imitated: rt-mpc (default) or mpc")
+    parser.add_argument("--expert-lam", type=ranged(float, 0.0, 100.0, lo_open=True), default=0.3,
+                        help="the rt-mpc expert's weight of ||Delta||^2, (0, 100] (default 0.3: smaller, smoother answers "
+                             "than rt-mpc's own 0.03, which a network imitates better; docs/learned.md)")
     parser.add_argument("--hidden", type=ranged(int, 1, 1024), nargs="+", default=[64, 64], metavar="N",
                         help="hidden layer widths (default 64 64)")
-    parser.add_argument("--fit-iterations", type=ranged(int, 1, 100_000), default=3000,
-                        help="L-BFGS iterations per fit at most: the fit's work budget (default 3000)")
+    parser.add_argument("--targets", choices=("effect", "knots"), default="effect",
+                        help="what the fit compares: effect (default: the knots' first-order effect on the next "
+                             "boundary, W B u, per singular direction) or knots (the 54 values)")
+    parser.add_argument("--alpha", type=ranged(float, 0.0, 10.0), default=0.1, help="L2 penalty of the fit (default 0.1)")
+    parser.add_argument("--fit-iterations", type=ranged(int, 1, 100_000), default=1500,
+                        help="L-BFGS iterations per fit at most: the fit's work budget (default 1500)")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--workers", type=ranged(int, 1, 1024), help="worker processes of the embedded local cluster "
                        "(default: one per core)")
@@ -53,7 +60,8 @@ def main(args: argparse.Namespace) -> int:
             check_address(args.scheduler)
         cfg = TrainConfig(rounds=args.rounds, runs_per_round=args.runs_per_round, seed=args.seed, periods=args.periods,
                           preset=args.preset, scales=tuple(args.scales or ()), variant=args.variant,
-                          expert=args.expert, hidden=tuple(args.hidden), fit_iterations=args.fit_iterations)
+                          expert=args.expert, expert_lam=args.expert_lam, hidden=tuple(args.hidden), fit_iterations=args.fit_iterations,
+                          targets=args.targets, alpha=args.alpha)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         engine = Engine(workers=args.workers, scheduler=args.scheduler, connect_timeout_s=10.0)
