@@ -270,3 +270,21 @@ def test_the_mpc_settings_with_another_controller_are_refused(tmp_path, ros_env)
     assert run.returncode == 2, run.stdout + run.stderr
     assert "--max-iterations, --seed: the two-period MPC's settings, for --controller mpc only" in run.stderr
     assert not out.exists()
+
+
+def test_the_learned_controller_free_running_at_10x_flies_every_period_with_its_command(tmp_path, ros_env):
+    """./fwuav demo --controller learned --real-time-factor 10 (the shipped policy, 8.5 ms of wall time
+    per period): every period flies its own command (each re-flown offline from the bag), the demo
+    exits 0, and the boundary errors are those of the same policy flown in-process in lock-step."""
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.learned import LearnedController
+    from fwuav_mpc.control.loop import fly
+
+    out = tmp_path / "run"
+    run = demo(out, ros_env, "--controller", "learned", "--periods", "4", "--real-time-factor", "10")
+    assert run.returncode == 0, run.stdout + run.stderr
+    summary = _strict((out / "summary.json").read_text())
+    assert summary["controller"] == "learned" and summary["periods_flown_without_their_command"] == []
+    flown = [b["error_controlled"] for b in summary["boundaries"]]
+    np.testing.assert_allclose(flown, fly(LearnedController(ControlSetup()), 4).errors, rtol=0, atol=1e-9)
+    assert summary["solves"][0]["message"].startswith("learned policy")
