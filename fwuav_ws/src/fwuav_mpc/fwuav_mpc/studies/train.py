@@ -74,6 +74,7 @@ class TrainConfig:
     alpha: float = 0.1  #: L2 penalty of the fit (on the scaled problem)
     fit_iterations: int = 1500  #: L-BFGS iterations at most per fit: the fit's work budget
     targets: str = "effect"  #: what the fit's loss compares (TARGETS)
+    label_max_error: float = 3.0  #: labels at states with ||W dx|| above this are left out of the fit (aggregate)
 
     def __post_init__(self) -> None:
         checks = [
@@ -92,6 +93,7 @@ class TrainConfig:
             ("--activation", self.activation in ("tanh", "relu"), "tanh or relu"),
             ("--alpha", math.isfinite(self.alpha) and 0 <= self.alpha <= 10, "a number in [0, 10]"),
             ("--targets", self.targets in TARGETS, f"one of {', '.join(TARGETS)}"),
+            ("--label-max-error", math.isfinite(self.label_max_error) and self.label_max_error > 0, "a number > 0"),
             ("--fit-iterations", isinstance(self.fit_iterations, int) and 1 <= self.fit_iterations <= 100_000,
              "an integer in [1, 100000]"),
         ]
@@ -249,10 +251,17 @@ def prepare_dir(out: Path, cfg: TrainConfig) -> None:
 
 # -- the fit ------------------------------------------------------------------------------------------------
 
-def aggregate(out: Path, rounds: int, runs: int) -> tuple[np.ndarray, np.ndarray]:
-    """(dx (N, 12), u (N, n_u)): every label of rounds 0..rounds-1, sorted by (round, run)."""
+def aggregate(out: Path, rounds: int, runs: int, label_max_error: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
+    """(dx (N, 12), u (N, n_u)): the labels of rounds 0..rounds-1, sorted by (round, run), at states whose
+    weighted tangent error ||W dx|| (poincare.TANGENT_WEIGHTS) is at most ``label_max_error``: beyond it a
+    flight is diverging (the campaign's initial errors are below ~2), the expert's answers there are its
+    clipped last attempts, and their spread would set the input scaling for the states that matter."""
+    from fwuav_mpc.control.poincare import TANGENT_WEIGHTS
+
     parts = [read_labels(out, k, r) for k in range(rounds) for r in range(runs)]
-    return np.concatenate([p["dx"] for p in parts]), np.concatenate([p["u"] for p in parts])
+    dx, u = np.concatenate([p["dx"] for p in parts]), np.concatenate([p["u"] for p in parts])
+    keep = np.linalg.norm(TANGENT_WEIGHTS * dx, axis=1) <= label_max_error
+    return dx[keep], u[keep]
 
 
 def target_rms(policy: Policy, dx: np.ndarray, u: np.ndarray, cfg: TrainConfig) -> float:
@@ -419,7 +428,7 @@ def run_training(cfg: TrainConfig, out: Path, engine, hint: str, command: str) -
             return code
         t_label = time.perf_counter() - t0
         row = _round_report(out, k, cfg.runs_per_round)
-        dx, u = aggregate(out, k + 1, cfg.runs_per_round)
+        dx, u = aggregate(out, k + 1, cfg.runs_per_round, cfg.label_max_error)
         path = round_policy_path(out, k)
         t0 = time.perf_counter()
         if path.is_file():  # fitted before an interruption: the same data, the same fit

@@ -37,6 +37,9 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--targets", choices=("effect", "knots"), default="effect",
                         help="what the fit compares: effect (default: the knots' first-order effect on the next "
                              "boundary, W B u, per singular direction) or knots (the 54 values)")
+    parser.add_argument("--label-max-error", type=ranged(float, 0.0, 1e6, lo_open=True), default=3.0,
+                        help="leave out of the fit the labels at states with weighted error above this (diverging "
+                             "flights; default 3)")
     parser.add_argument("--alpha", type=ranged(float, 0.0, 10.0), default=0.1, help="L2 penalty of the fit (default 0.1)")
     parser.add_argument("--fit-iterations", type=ranged(int, 1, 100_000), default=1500,
                         help="L-BFGS iterations per fit at most: the fit's work budget (default 1500)")
@@ -61,7 +64,8 @@ def main(args: argparse.Namespace) -> int:
         cfg = TrainConfig(rounds=args.rounds, runs_per_round=args.runs_per_round, seed=args.seed, periods=args.periods,
                           preset=args.preset, scales=tuple(args.scales or ()), variant=args.variant,
                           expert=args.expert, expert_lam=args.expert_lam, hidden=tuple(args.hidden), fit_iterations=args.fit_iterations,
-                          targets=args.targets, alpha=args.alpha)
+                          targets=args.targets, alpha=args.alpha,
+                          label_max_error=args.label_max_error)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         engine = Engine(workers=args.workers, scheduler=args.scheduler, connect_timeout_s=10.0)
