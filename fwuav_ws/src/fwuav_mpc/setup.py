@@ -13,7 +13,7 @@ setup(
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),  # the node's params file
     ],
-    package_data={package_name: ["policies/*.npz"]},  # the shipped policy of the learned controller
+    package_data={package_name: ["policies/*.npz", "policies/*.json"]},  # the shipped policy of the learned controller
     include_package_data=True,
     install_requires=["setuptools"],
     zip_safe=False,
