@@ -1,6 +1,7 @@
 # rosdep keys of the Python packages fwuav imports that have no key in rosdistro (checked
 # against ros/rosdistro rosdep/python.yaml: no mcap, mcap-ros2-support or rosbags entry; Dask's
-# distributed and pyarrow, for the campaign engine, and gymnasium, for the environment, are given the same way). Their
+# distributed and pyarrow, for the campaign engine, gymnasium, for the environment, and threadpoolctl, for the
+# training, are given the same way; scikit-learn has rosdistro's python3-sklearn). Their
 # versions are pinned in requirements.txt. To let `rosdep install` resolve them:
 #   echo "yaml file://$PWD/fwuav_ws/rosdep.yaml" | sudo tee /etc/ros/rosdep/sources.list.d/50-fwuav.list
 #   rosdep update
@@ -49,3 +50,10 @@ python3-gymnasium-pip:
   ubuntu:
     pip:
       packages: [gymnasium]
+python3-threadpoolctl-pip:
+  debian:
+    pip:
+      packages: [threadpoolctl]
+  ubuntu:
+    pip:
+      packages: [threadpoolctl]

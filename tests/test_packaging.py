@@ -63,7 +63,7 @@ ROSDEP_KEYS = {
     "matplotlib": "python3-matplotlib", "lz4": "python3-lz4", "mcap": "python3-mcap-pip",
     "mcap_ros2": "python3-mcap-ros2-support-pip", "rosbags": "python3-rosbags-pip", "pytest": "python3-pytest",
     "psutil": "python3-psutil", "distributed": "python3-distributed-pip", "pyarrow": "python3-pyarrow-pip",
-    "gymnasium": "python3-gymnasium-pip",
+    "gymnasium": "python3-gymnasium-pip", "sklearn": "python3-sklearn", "threadpoolctl": "python3-threadpoolctl-pip",
     **{m: m for m in ("rclpy", "rcl_interfaces", "builtin_interfaces", "ament_index_python", "std_msgs",
                       "geometry_msgs", "nav_msgs", "visualization_msgs", "rosgraph_msgs", "fwuav_msgs", "fwuav_sim")},
 }
