@@ -170,3 +170,20 @@ def test_mpc_waiting_for_the_simulator(tmp_path, ros_env, sig, whole_group, rc_e
     rc, text = interrupt(["mpc"], r"mpc ready", tmp_path / "mpc.log", sig=sig, whole_group=whole_group, env=ros_env)
     assert rc == rc_expected, text
     assert f"fwuav mpc: stopped by {signal.Signals(sig).name}" in text, text
+
+
+@pytest.mark.parametrize("sig, whole_group, rc_expected", [(signal.SIGINT, True, 130), (signal.SIGTERM, False, 143)])
+def test_train_keeps_the_finished_labels_and_says_how_to_resume(tmp_path, sig, whole_group, rc_expected):
+    """Ctrl-C to the group or SIGTERM to the verb alone while flights are labelled (or the fit runs):
+    one line, the resume command, no traceback, the labels written so far readable."""
+    import numpy as np
+
+    out = tmp_path / "policy"
+    rc, text = interrupt(["train", "--runs-per-round", "40", "--periods", "3", "--rounds", "2", "--hidden", "8",
+                          "-o", str(out)], r"round 0: 40 flights", tmp_path / "train.log", sig=sig,
+                         whole_group=whole_group, extra_s=4.0)
+    assert rc == rc_expected, text
+    assert "fwuav train: interrupted" in text and "Resume with:" in text and "Traceback" not in text, text
+    for path in (out / "labels").rglob("run-*.npz"):
+        with np.load(path, allow_pickle=False) as z:
+            assert z["dx"].shape[1] == 12
