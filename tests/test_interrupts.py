@@ -81,10 +81,10 @@ def test_demo_ctrl_c_keeps_a_readable_bag_and_marks_the_folder(tmp_path, ros_env
     from fwuav_sim.bag import mcap_file
 
     out = tmp_path / "demo"
-    rc, text = interrupt(["demo", "--periods", "10", "-o", str(out)], r"solving, then flying", tmp_path / "demo.log",
+    rc, text = interrupt(["demo", "--periods", "40", "-o", str(out)], r"solving, then flying", tmp_path / "demo.log",
                          extra_s=4.0, env=ros_env)
     assert rc == 130, text
-    assert re.search(r"fwuav demo: interrupted after \d+ of 10 periods answered; kept the bag", text), text
+    assert re.search(r"fwuav demo: interrupted after \d+ of 40 periods answered; kept the bag", text), text
     with open(mcap_file(out / "bag"), "rb") as f:
         assert make_reader(f).get_summary() is not None  # the recorder closed it: readable
     again = start_in_own_group([FWUAV, "demo", "-o", str(out)], tmp_path / "again.log", ros_env)
@@ -95,7 +95,7 @@ def test_demo_ctrl_c_keeps_a_readable_bag_and_marks_the_folder(tmp_path, ros_env
 
 
 def test_demo_sigterm_to_the_verb_alone_stops_its_nodes(tmp_path, ros_env):
-    rc, text = interrupt(["demo", "--periods", "10", "-o", str(tmp_path / "demo")], r"solving, then flying",
+    rc, text = interrupt(["demo", "--periods", "40", "-o", str(tmp_path / "demo")], r"solving, then flying",
                          tmp_path / "demo.log", sig=signal.SIGTERM, whole_group=False, env=ros_env)
     assert rc == 143, text
     assert "fwuav demo: interrupted after" in text, text

@@ -58,7 +58,7 @@ def test_what_does_not_load_is_refused_in_one_line(tmp_path, body, spec_tail, me
 
 
 def test_a_name_that_is_neither_built_in_nor_a_path_is_refused():
-    with pytest.raises(ControllerError, match=r"'pid': expected one of mpc, open-loop, rt-mpc, MODULE:CLASS"):
+    with pytest.raises(ControllerError, match=r"'pid': expected one of mpc, open-loop, rt-mpc, learned, MODULE:CLASS"):
         load_controller("pid")
     with pytest.raises(ControllerError, match=r"nosuchmodule:C: cannot import nosuchmodule \(ModuleNotFoundError"):
         load_controller("nosuchmodule:C")
