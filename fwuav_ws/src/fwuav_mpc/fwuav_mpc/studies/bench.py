@@ -44,6 +44,21 @@ def _load() -> str:
     return load_average() or "?"
 
 
+def median_per_call(fn, repeats: int, n_calls: int) -> float:
+    """Wall time [s] of one ``fn()``: the median over ``repeats`` timings of ``n_calls`` calls, after one
+    untimed call (which loads the compiled kernel or warms the caches)."""
+    import time
+
+    fn()
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(n_calls):
+            fn()
+        times.append((time.perf_counter() - t0) / n_calls)
+    return float(np.median(times))
+
+
 def _realtime_run(periods: int) -> dict:
     """The real-time MPC (control/realtime.py) through the harness (control.loop.fly), the same
     closed loop as ``closed_loop``: errors at the boundaries and each solve's record."""
@@ -176,7 +191,6 @@ def gym_section(args) -> dict:
     environment and the vector one with ``--env-batch`` flights, Delta = 0 actions, the flight
     seconds per wall second that implies; the flights start on the orbit and are reset every 8 periods
     (inside the envelope: a step that leaves it costs the numpy diagnosis of why). A measurement, not a test."""
-    import time
 
     import gymnasium as gym
 
@@ -189,15 +203,7 @@ def gym_section(args) -> dict:
           f"{env.unwrapped.task.setup.substeps_per_period} substeps), Delta = 0, median of {repeats}")
     loads = [_load()]
 
-    def timed(step, n_steps: int) -> float:
-        step()  # the first call loads the compiled kernel
-        times = []
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            for _ in range(n_steps):
-                step()
-            times.append((time.perf_counter() - t0) / n_steps)
-        return float(np.median(times))
+    timed = lambda step, n_steps: median_per_call(step, repeats, n_steps)  # noqa: E731
 
     env.reset(seed=0)  # scale 0: the orbit itself, which Delta = 0 follows for ~16 periods
     a = np.zeros(env.action_space.shape)
@@ -226,7 +232,6 @@ def learned_section(args) -> dict:
     """The learned controller's inference (control/learned.py): the network alone (``forward`` on one
     boundary, plain numpy), one whole ``compute`` (tangent error, network, knots) and the network on a
     batch of boundaries, each the median over ``--repeats`` timings of many calls. A measurement, not a test."""
-    import time
 
     from fwuav_mpc.control.controller import ControlSetup
     from fwuav_mpc.control.learned import LearnedController, forward
@@ -244,15 +249,7 @@ def learned_section(args) -> dict:
           f"12 -> {widths}, {policy.activation}); T = {setup.T_s * 1e3:.1f} ms; median of {repeats} x {n_calls} calls")
     loads = [_load()]
 
-    def per_call(fn) -> float:
-        fn()
-        times = []
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            for _ in range(n_calls):
-                fn()
-            times.append((time.perf_counter() - t0) / n_calls)
-        return float(np.median(times))
+    per_call = lambda fn: median_per_call(fn, repeats, n_calls)  # noqa: E731
 
     net = per_call(lambda: forward(policy, dx))
     whole = per_call(lambda: controller.compute(boundary))
