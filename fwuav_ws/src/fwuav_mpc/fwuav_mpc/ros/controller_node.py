@@ -38,6 +38,7 @@ from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError
 
 from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup, compute_checked
+from fwuav_mpc.control.learned import plant_of
 from fwuav_mpc.control.realtime import RealTimeOptions
 from fwuav_mpc.control.registry import BUILT_IN, DEFAULT, make_controller
 from fwuav_mpc.control.problem import FORMULATIONS
@@ -162,9 +163,7 @@ class ControllerNode(Node):
 
     def _on_info(self, msg) -> None:
         """Compare the simulator's contract with this node's setup; one line per difference."""
-        mine = {"reference": self.setup.reference, "variant": self.setup.variant or self.setup.orbit.model.aero.variant,
-                "substeps_per_period": self.setup.substeps_per_period, "n_s": self.setup.n_s,
-                "sixth_control": self.setup.sixth_control, "delta_rates": self.setup.rates}
+        mine = plant_of(self.setup)
         for key in CONTRACT:
             theirs = getattr(msg, key)
             if theirs != mine[key] and not (key == "reference" and theirs == ""):
