@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -86,10 +87,37 @@ VERBS = (
 sys.path += [str(ROOT / "fwuav_ws" / "src" / pkg) for pkg in ("fwuav_sim", "fwuav_mpc")]
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with a usage error in one line (no usage block), the nearest option or command named
+    when a word is misspelled, and where to read the rest: ``./fwuav demo --peroids 3`` says
+    "fwuav demo: error: unrecognized arguments: --peroids 3 (did you mean --periods?); ./fwuav demo --help
+    lists the options". Subcommand parsers are of this class too (argparse makes them of their parent's)."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message}{self.suggestion(message)}; ./{self.prog} --help lists the "
+                     f"{'commands' if self.prog == 'fwuav' else 'options'}\n")
+
+    def suggestion(self, message: str) -> str:
+        import difflib
+
+        m = re.search(r"unrecognized arguments: (\S+)", message)
+        if m and m.group(1).startswith("-"):
+            word, known = m.group(1).split("=")[0], [o for o in self._option_string_actions if o.startswith("--")]
+        else:
+            m = re.search(r"invalid choice: '([^']*)'", message)
+            if not m:
+                return ""
+            action = next((a for a in self._actions if a.choices and m.group(1) not in a.choices
+                           and f"'{m.group(1)}'" in message), None)
+            word, known = m.group(1), [str(c) for c in action.choices] if action else []
+        close = difflib.get_close_matches(word, known, n=1, cutoff=0.6)
+        return f" (did you mean {close[0]}?)" if close else ""
+
+
 def build_parser() -> argparse.ArgumentParser:
     import importlib
 
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="fwuav",
         description="Simulate and control a Monarch-like flapping-wing UAV (ROS 2).",
     )
@@ -140,6 +168,11 @@ def run_verb(args: argparse.Namespace) -> int:
             raise KeyboardInterrupt
 
     signal.signal(signal.SIGTERM, on_term)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        # A shell starts a background job with SIGINT ignored. The nodes a verb starts stop on SIGINT
+        # regardless (each installs its own handler, as rclpy does), so a SIGINT to the group must stop
+        # the verb as well: otherwise it carries on without its nodes and reports a failed flight.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         rc = int(args.func(args) or 0)
     except KeyboardInterrupt:

@@ -39,10 +39,27 @@ def test_exec_exit_status(argv, rc, err):
     assert err in run.stderr and "Traceback" not in run.stderr
 
 
-@pytest.mark.parametrize("verb, required", [("demo", []), ("simulate", ["hover_abdomen", "-o", "x.npz"]),
-                                             ("campaign", ["-o", "c"]), ("sim", [])])
-def test_a_misspelled_flag_prints_the_verbs_own_usage(verb, required):
+@pytest.mark.parametrize("verb, required, meant", [("demo", [], " (did you mean --periods?)"),
+                                                   ("simulate", ["hover_abdomen", "-o", "x.npz"], ""),
+                                                   ("campaign", ["-o", "c"], " (did you mean --periods?)"),
+                                                   ("sim", [], " (did you mean --periods?)")])
+def test_a_misspelled_flag_is_refused_in_one_line_naming_the_option_meant(verb, required, meant):
+    """A usage error is one line (no usage block): the verb, what is wrong, the nearest option if one is
+    near (simulate has no --periods), where to read the rest; before any set-up."""
     run = fwuav(verb, *required, "--perods", "3")
     assert run.returncode == 2
-    assert run.stderr.startswith(f"usage: fwuav {verb} "), run.stderr
-    assert f"fwuav {verb}: error: unrecognized arguments: --perods 3" in run.stderr, run.stderr
+    assert run.stderr == (f"fwuav {verb}: error: unrecognized arguments: --perods 3{meant}; "
+                          f"./fwuav {verb} --help lists the options\n"), run.stderr
+
+
+@pytest.mark.parametrize("argv, said", [
+    (["demoo"], "fwuav: error: argument COMMAND: invalid choice: 'demoo' (choose from "),
+    (["bench", "--only", "modle"], "fwuav bench: error: argument --only: invalid choice: 'modle' (choose from "),
+    (["demo", "--periods", "0"], "fwuav demo: error: argument --periods: must be in [1, 1000], got 0; "),
+    (["campaign", "-o", "c", "--xyzzy"], "fwuav campaign: error: unrecognized arguments: --xyzzy; ")])
+def test_a_usage_error_is_one_line_with_the_nearest_choice(argv, said):
+    run = fwuav(*argv)
+    assert run.returncode == 2 and run.stderr.count("\n") == 1 and run.stderr.startswith(said), run.stderr
+    meant = {"demoo": "demo", "modle": "model"}.get(argv[-1])
+    assert (f"(did you mean {meant}?)" in run.stderr) == bool(meant), run.stderr
+    assert "building" not in run.stderr
