@@ -82,6 +82,20 @@ SCENARIO = {
             "-o", t / "out.npz"),
         r"initial_state\.R\.matrix: too far from a rotation to project: \|\|R\^T R - I\|\| = 3\.00e\+00, "
         r"project_to_so3 accepts up to 0\.01", ["out.npz"]),
+    "periods_1e9": (lambda t: fwuav("simulate", scenario(t, "p9", lambda d: d["simulation"].update(periods=1e9)),
+                                    "-o", t / "out.npz"),
+                    r"invalid scenario: simulation\.periods: must be in \(0, 1e\+07\], got 1000000000\.0$", ["out.npz"]),
+    "periods_1e12_sim": (lambda t: fwuav("sim", "--scenario", scenario(t, "p12", lambda d: d["simulation"].update(
+        periods=1e12))), r"simulation\.periods: must be in \(0, 1e\+07\], got 1000000000000\.0$", []),
+    "periods_beyond_what_a_flight_stores": (
+        lambda t: fwuav("simulate", scenario(t, "p5", lambda d: d["simulation"].update(periods=100000)),
+                        "-o", t / "out.npz"),
+        r"invalid scenario: simulation\.periods: 100000 periods of 100 substeps: 1 x 10000001 samples exceed the "
+        r"5,000,000 a flight may store \(~3\.84 GiB\); fly fewer periods, or stream a long flight with \./fwuav sim$",
+        ["out.npz"]),
+    "substeps_huge": (lambda t: fwuav("simulate", scenario(t, "s", lambda d: d["simulation"].update(
+        substeps_per_period=10**9)), "-o", t / "out.npz"),
+        r"simulation\.substeps_per_period: expected an integer in \[1, 100000\], got 1000000000$", ["out.npz"]),
     "frequency_out_of_range": (
         lambda t: fwuav("simulate", scenario(t, "f", lambda d: d["kinematics"].update(f=-11.7)), "-o", t / "out.npz"),
         r"kinematics\.f: must be in \(0, inf\) Hz, got -11\.7", ["out.npz"]),
@@ -108,16 +122,24 @@ SCENARIO.update({  # what YAML itself accepts but nobody meant (fwuav_sim.yamlfi
 })
 
 CLI_ARGUMENTS = {
-    "bench_repeats_0": (lambda t: fwuav("bench", "--repeats", 0), r"argument --repeats: must be an integer >= 1, got 0",
+    "bench_repeats_0": (lambda t: fwuav("bench", "--repeats", 0), r"argument --repeats: must be in \[1, 1000\], got 0",
                         []),
     "bench_node_repeats_negative": (lambda t: fwuav("bench", "--node-repeats", -2),
-                                    r"argument --node-repeats: must be an integer >= 1, got -2", []),
+                                    r"argument --node-repeats: must be in \[1, 1000\], got -2", []),
+    "bench_batch_huge": (lambda t: fwuav("bench", "--batch", 10**9), r"argument --batch: must be in \[1, 10000\], "
+                         r"got 1000000000", []),
+    "campaign_runs_huge": (lambda t: fwuav("campaign", "--runs", 10**9, "-o", t / "c"),
+                           r"argument --runs: must be in \[1, 1000000\], got 1000000000", ["c"]),
+    "campaign_periods_huge": (lambda t: fwuav("campaign", "--periods", 10**12, "-o", t / "c"),
+                              r"argument --periods: must be in \[1, 100000\], got 1000000000000", ["c"]),
     "bench_rt_factor_0": (lambda t: fwuav("bench", "--only", "realtime", "--rt-factors", 0.1, 0),
                           r"argument --rt-factors: must be in \(0, 10\], got 0", []),
     "bench_rt_factor_negative": (lambda t: fwuav("bench", "--only", "realtime", "--rt-factors", -1),
                                  r"argument --rt-factors: must be in \(0, 10\], got -1", []),
     "hover_starts_0": (lambda t: fwuav("hover", "--starts", 0, "-o", t / "orbit.yaml"),
-                       r"argument --starts: must be an integer >= 1, got 0", ["orbit.yaml"]),
+                       r"argument --starts: must be in \[1, 100000\], got 0", ["orbit.yaml"]),
+    "hover_screen_huge": (lambda t: fwuav("hover", "--screen", 10**9, "-o", t / "orbit.yaml"),
+                          r"argument --screen: must be in \[0, 100000\], got 1000000000", ["orbit.yaml"]),
     "hover_time_limit_0": (lambda t: fwuav("hover", "--time-limit", 0, "-o", t / "orbit.yaml"),
                            r"argument --time-limit: must be a number in \(0, inf\), got 0", ["orbit.yaml"]),
     "simulate_output_not_npz": (lambda t: fwuav("simulate", "hover_abdomen", "-o", t / "out.txt"),
@@ -149,7 +171,7 @@ NODE_PARAMETERS = {
                           r"perods: no such parameter of fwuav_sim \(its parameters: scenario, reference, variant, ", []),
     "malformed_override": (lambda t: node(SIM, "-p", "periods"), r"-p periods: expected -p name:=value", []),
     "sim_verb_periods_negative": (lambda t: fwuav("sim", "--periods", -1),
-                                  r"periods: must be an integer in \[0, 10000000\], got -1", []),
+                                  r"argument --periods: must be in \[0, 10000000\], got -1", []),
     "mpc_reference_unknown": (lambda t: node(MPC, "-p", "reference:=orbit_nosuch"),
                               r"reference: orbit_nosuch: no such file or shipped scenario \(shipped: hover_abdomen, "
                               r".*orbit_paper_varying", []),

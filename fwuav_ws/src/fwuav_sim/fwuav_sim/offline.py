@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fwuav_sim.model.limits import stored_rows_problem
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import Trajectory
 from fwuav_sim.model.simulate import simulate
@@ -26,6 +27,16 @@ COLUMNS = {
     "euler_L": ["phi_L_rad", "theta_L_rad", "psi_L_rad"],
     "E": ["E_J"], "theta_A": ["theta_A_rad"],
 }
+
+
+def check_size(sc: Scenario) -> None:
+    """ScenarioError naming simulation.periods if the flight would store more samples than a flight may
+    (model/limits.py): before anything is allocated."""
+    rows = int(round(sc.periods * sc.substeps_per_period)) + 1
+    too_many = stored_rows_problem(sc.state0.batch, rows)
+    if too_many:
+        raise ScenarioError(f"simulation.periods: {sc.periods:g} periods of {sc.substeps_per_period} substeps: "
+                            f"{too_many}; fly fewer periods, or stream a long flight with ./fwuav sim")
 
 
 def run_scenario(sc: Scenario) -> Trajectory:
@@ -56,6 +67,7 @@ def simulate_to_files(scenario: str, output: str, csv: str | None = None, force:
     Exit status: 0 done, 1 the flight stopped early (what it had is written), 2 invalid scenario."""
     try:
         sc = load_scenario(scenario)
+        check_size(sc)
     except (ScenarioError, ParameterError) as exc:
         print(f"fwuav simulate: invalid scenario: {exc}", file=sys.stderr)
         return 2

@@ -24,6 +24,7 @@ import numpy as np
 from fwuav_sim import yamlfile
 from fwuav_sim.model.kinematics import DELTA_RATES, AbdomenStroke, DeltaSchedule, FlappingKinematics, WingStroke
 from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
+from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
 
@@ -186,11 +187,12 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
 
     sim = _mapping(doc["simulation"], "simulation", {"periods"}, {"substeps_per_period", "envelope"})
     periods = _number(sim["periods"], "simulation.periods")
-    if periods <= 0:
-        raise ScenarioError(f"simulation.periods: must be > 0, got {periods!r}")
+    if not 0 < periods <= MAX_PERIODS:
+        raise ScenarioError(f"simulation.periods: must be in (0, {MAX_PERIODS:g}], got {periods!r}")
     substeps = sim.get("substeps_per_period", 100)
-    if isinstance(substeps, bool) or not isinstance(substeps, int) or substeps < 1:
-        raise ScenarioError(f"simulation.substeps_per_period: expected an integer >= 1, got {substeps!r}")
+    if isinstance(substeps, bool) or not isinstance(substeps, int) or not 1 <= substeps <= MAX_SUBSTEPS_PER_PERIOD:
+        raise ScenarioError(f"simulation.substeps_per_period: expected an integer in [1, {MAX_SUBSTEPS_PER_PERIOD}], "
+                            f"got {substeps!r}")
     envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
     delta = _delta(doc["delta"], "delta", 1.0 / kin.f, delta_rates) if "delta" in doc else None
     return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates)

@@ -13,6 +13,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
+from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.model.simulate import simulate
@@ -20,8 +21,8 @@ from fwuav_sim.scenario import Scenario
 
 #: Allowed range of each numeric setting (inclusive), shared by validation and the ROS descriptors.
 RANGES: dict[str, tuple[float, float]] = {
-    "substeps_per_period": (1, 100_000),
-    "periods": (0, 10_000_000),
+    "substeps_per_period": (1, MAX_SUBSTEPS_PER_PERIOD),
+    "periods": (0, MAX_PERIODS),
     "real_time_factor": (0.0, 1000.0),
     "command_timeout_s": (0.001, 86_400.0),
     "wait_for_controller_s": (0.0, 86_400.0),

@@ -174,3 +174,24 @@ def test_divergence_stops_cleanly(paper_model, hover_abdomen):
     assert 0 < n < 101
     assert np.all(np.isfinite(tr.x[0, :n])) and np.all(np.isnan(tr.x[0, n:]))
     assert np.all(np.linalg.norm(tr.Omega[0, :n], axis=1) <= 3.0)
+
+
+def test_diagnostics_in_chunks_equal_diagnostics_in_one_call():
+    """simulate computes the diagnostics a few thousand rows at a time (a long flight in one call would
+    need ~10 kB of temporaries per row): the chunking changes no bit, for a batch of three flights, one
+    of which leaves the envelope (NaN rows), and a chunk size that splits trajectories."""
+    from fwuav_sim.model import simulate as sim
+    from fwuav_sim.scenario import load_scenario
+
+    sc = load_scenario("hover_abdomen")
+    s0 = sc.state0
+    three = BodyState(np.repeat(s0.x, 3, 0) + np.array([[0.0], [1e-3], [2e-3]]), np.repeat(s0.R, 3, 0),
+                      np.repeat(s0.x_dot, 3, 0), np.repeat(s0.Omega, 3, 0) * np.array([[1.0], [3.0], [300.0]]))
+    tr = sim.simulate(sc.model, sc.kinematics, three, 2, 100)
+    assert tr.n_valid.min() < tr.t.shape[1] == tr.n_valid.max()  # one flight stopped early, the others did not
+    whole = sim._all_diagnostics(sc.model, sc.kinematics, tr, None, chunk_rows=10**9)
+    parts = sim._all_diagnostics(sc.model, sc.kinematics, tr, None, chunk_rows=77)
+    assert sorted(whole) == sorted(parts) and len(whole) == 10
+    for name in whole:
+        np.testing.assert_array_equal(parts[name], whole[name])
+    assert np.isnan(whole["E"][np.argmin(tr.n_valid), -1])

@@ -3,6 +3,11 @@ from __future__ import annotations
 
 import argparse
 
+from fwuav_sim.verb import count
+
+#: Upper bounds of the counts (checked by the parser, before any work; make_config checks them for callers in Python).
+MAX_RUNS, MAX_PERIODS = 1_000_000, 100_000
+
 NAME = "campaign"
 HELP = "robustness campaign: many perturbed closed-loop flights on Dask (runs.parquet, summary, figures)"
 DESCRIPTION = ("Flies --runs closed-loop flights from initial states perturbed as the authors drew them (per "
@@ -13,10 +18,11 @@ DESCRIPTION = ("Flies --runs closed-loop flights from initial states perturbed a
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--runs", type=int, default=6, help="number of runs in all (run ids 0..N-1; default 6)")
+    parser.add_argument("--runs", type=count(1, MAX_RUNS), default=6, help="number of runs in all (run ids 0..N-1; default 6)")
     parser.add_argument("--scales", type=float, nargs="+", metavar="S",
                         help="perturbation scales, multiplying the preset's block sizes (default: the preset's)")
-    parser.add_argument("--periods", type=int, default=12, help="flapping periods per run (default 12)")
+    parser.add_argument("--periods", type=count(1, MAX_PERIODS), default=12,
+                        help=f"flapping periods per run, 1..{MAX_PERIODS} (default 12)")
     parser.add_argument("--controller", default="rt-mpc", metavar="SPEC",
                         help="rt-mpc (default: the real-time MPC), mpc (the paper's two-period MPC), learned (the "
                              "network distilled from rt-mpc, docs/learned.md), open-loop (Delta = 0), MODULE:CLASS or "
@@ -24,19 +30,19 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--policy", metavar="FILE", help="with --controller learned: the policy file made by "
                         "./fwuav train (default: the shipped policy; its sha256 is part of the campaign's settings)")
     parser.add_argument("--variant", default="paper", help="model variant: paper (default) or consistent")
-    parser.add_argument("--seed", type=int, default=0, help="campaign seed; run r draws from SeedSequence([seed, r])")
+    parser.add_argument("--seed", type=count(0, 2**31 - 1), default=0, help="campaign seed; run r draws from SeedSequence([seed, r])")
     parser.add_argument("--preset", default="small", help="block sizes and default scales: small (default), "
                         "mpc-study, learned-study")
     parser.add_argument("--tolerance", type=float, default=0.05,
                         help="stabilised: weighted error at the last boundary <= this (default 0.05)")
-    parser.add_argument("--mpc-iterations", type=int, default=40,
+    parser.add_argument("--mpc-iterations", type=count(1, 10_000), default=40,
                         help="Gauss-Newton iterations per MPC descent (the controller's work budget, with its default "
                              "limits of 2 difference Jacobians per descent and 2 extra starts; the wall-clock cap is made huge so that it never binds "
                              "and results do not depend on load; default 40, the controller's)")
     parser.add_argument("--weighting", default="boundaries",
                         help="knot weights of the MPC cost: boundaries (default) or paper (docs/model.md §8.2)")
     where = parser.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, help="worker processes of the embedded local cluster (default: one per core)")
+    where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT")
     parser.add_argument("-o", "--output", required=True, metavar="DIR", help="campaign directory (created or resumed)")
 
@@ -52,10 +58,6 @@ def main(args: argparse.Namespace) -> int:
 
     engine = None
     try:
-        if args.runs < 1:
-            raise CampaignError(f"--runs {args.runs}: expected an integer >= 1")
-        if args.workers is not None and args.workers < 1:
-            raise CampaignError(f"--workers {args.workers}: expected an integer >= 1")
         if args.scheduler is not None:
             check_address(args.scheduler)
         cfg = make_config(args.preset, args.scales, args.periods, args.controller, args.variant, args.seed,

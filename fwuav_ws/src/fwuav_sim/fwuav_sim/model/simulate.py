@@ -8,6 +8,7 @@ import numpy as np
 from .dynamics import hover_energy, joint_powers, reduced_dynamics
 from .integrator import step
 from .kinematics import DeltaSchedule, FlappingKinematics, joint_motion
+from .limits import stored_rows_problem
 from .params import ParameterError
 from .state import BodyState, Envelope, FlightModel, Trajectory
 
@@ -107,6 +108,9 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
         raise ParameterError(f"backend: must be 'numba' or 'numpy', got {backend!r}")
     envelope = envelope or Envelope()
     B = state0.batch
+    too_many = stored_rows_problem(B, n_steps + 1)
+    if too_many:  # before any allocation
+        raise ParameterError(f"n_periods: {n_periods!r} periods of {substeps_per_period} substeps: {too_many}")
     h = np.broadcast_to(np.asarray(kin.T, dtype=float) / substeps_per_period, (B,)).copy()
     t0 = np.broadcast_to(np.asarray(t0_s, dtype=float), (B,)).copy()
     N = n_steps + 1
@@ -142,21 +146,28 @@ def _divergence_message(model, kin, traj: Trajectory, b: int, h, delta, envelope
     return f"diverged at t = {traj.t[b, k]:.6g} s (step {k}): {bad}"
 
 
-def _all_diagnostics(model, kin, traj: Trajectory, delta) -> dict[str, np.ndarray]:
-    """Diagnostics at every valid row of every trajectory, in one batched call."""
+def _all_diagnostics(model, kin, traj: Trajectory, delta, chunk_rows: int = 4096) -> dict[str, np.ndarray]:
+    """Diagnostics at every valid row of every trajectory, batched ``chunk_rows`` rows at a time (the
+    aerodynamics of one row holds ~10 kB of temporaries: a long flight in one call would need far more
+    memory than its result)."""
     B, N = traj.t.shape
     k_flat, d_flat = _flat(kin, delta, B, N)
     flat = traj.states_at(slice(None))
     valid = (np.arange(N)[None, :] < traj.n_valid[:, None]).reshape(-1)
-    safe = BodyState(*(np.where(valid.reshape((-1,) + (1,) * (a.ndim - 1)), a,
-                                np.eye(3) if a.ndim == 3 else 0.0) for a in flat))
-    with np.errstate(all="ignore"):
-        rows = diagnostics_at(model, k_flat, traj.t.reshape(-1), safe, d_flat)
-    out = {}
-    for name, a in rows.items():
-        a = np.where(valid.reshape((-1,) + (1,) * (a.ndim - 1)), a, np.nan)
-        out[name] = a.reshape((B, N) + a.shape[1:])
-    return out
+    out: dict[str, np.ndarray] = {}
+    for lo in range(0, B * N, chunk_rows):
+        rows = np.arange(lo, min(lo + chunk_rows, B * N))
+        ok = valid[rows]
+        safe = BodyState(*(np.where(ok.reshape((-1,) + (1,) * (a.ndim - 1)), a[rows],
+                                    np.eye(3) if a.ndim == 3 else 0.0) for a in flat))
+        with np.errstate(all="ignore"):
+            part = diagnostics_at(model, k_flat.take(B * N, rows), traj.t.reshape(-1)[rows], safe,
+                                  d_flat.take(rows) if d_flat is not None else None)
+        for name, a in part.items():
+            if name not in out:
+                out[name] = np.empty((B * N,) + a.shape[1:])
+            out[name][rows] = np.where(ok.reshape((-1,) + (1,) * (a.ndim - 1)), a, np.nan)
+    return {name: a.reshape((B, N) + a.shape[1:]) for name, a in out.items()}
 
 
 # --------------------------------------------------------------------------------------------------

@@ -45,21 +45,11 @@ def parse(verb: ModuleType, argv: list[str]) -> argparse.Namespace:
     return parser_for(verb).parse_args(argv)
 
 
-def count(minimum: int = 1) -> Callable[[str], int]:
-    """argparse ``type`` of a count: an integer >= ``minimum`` (``--repeats 0`` is refused by argparse
-    with "argument --repeats: must be an integer >= 1, got 0", exit 2, before any work)."""
-
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"must be an integer >= {minimum}, got {text!r}") from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"must be an integer >= {minimum}, got {value}")
-        return value
-
-    parse.__name__ = f"integer >= {minimum}"
-    return parse
+def count(minimum: int, maximum: int) -> Callable[[str], int]:
+    """argparse ``type`` of a count: an integer in [minimum, maximum]. Every count has an upper bound,
+    checked before any work: a count sizes memory or time, and ``--batch 1000000000`` must be refused in
+    one line ("argument --batch: must be in [1, 10000], got 1000000000", exit 2), not fail in numpy."""
+    return ranged(int, minimum, maximum)
 
 
 def scheduler_address(text: str) -> str:

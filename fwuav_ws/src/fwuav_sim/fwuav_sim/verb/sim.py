@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import add_ros_arguments, run_node
+from fwuav_sim.verb import add_ros_arguments, count, run_node
 
 NAME = "sim"
 HELP = "run the simulator node (publishes state, waits for commands)"
@@ -14,7 +14,7 @@ DESCRIPTION = ("Runs fwuav_sim/sim_node. Lock-step by default: at each period bo
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--scenario", help="scenario YAML file or shipped name (default hover_abdomen)")
     parser.add_argument("--variant", choices=["paper", "consistent"], help="aerodynamic variant (default: the scenario's)")
-    parser.add_argument("--periods", type=int, help="flapping periods to fly (default 0 = until Ctrl-C)")
+    parser.add_argument("--periods", type=count(0, 10_000_000), help="flapping periods to fly (default 0 = until Ctrl-C)")
     parser.add_argument("--free-running", action="store_true", help="do not wait for commands; pace by --rate")
     parser.add_argument("--rate", type=float, help="free-running real-time factor (default 1; 0 = as fast as possible)")
     add_ros_arguments(parser)
