@@ -16,13 +16,13 @@ SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "learned", "gym")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--repeats", type=count(1), default=7, help="timed repetitions per case (median reported)")
-    parser.add_argument("--batch", type=count(1), default=128, help="batch size of the batched case")
+    parser.add_argument("--repeats", type=count(1, 1000), default=7, help="timed repetitions per case (median reported)")
+    parser.add_argument("--batch", type=count(1, 10_000), default=128, help="batch size of the batched case")
     parser.add_argument("--only", nargs="+", choices=SECTIONS, help="run only these sections (default: all)")
-    parser.add_argument("--node-periods", type=count(1), default=10,
+    parser.add_argument("--node-periods", type=count(1, 10_000), default=10,
                         help="periods per sim+recorder run (the open-loop hover orbit diverges after ~16)")
-    parser.add_argument("--node-repeats", type=count(1), default=3, help="sim+recorder runs (median reported)")
-    parser.add_argument("--mpc-periods", type=count(1), default=6,
+    parser.add_argument("--node-repeats", type=count(1, 1000), default=3, help="sim+recorder runs (median reported)")
+    parser.add_argument("--mpc-periods", type=count(1, 1000), default=6,
                         help="closed-loop periods of the mpc section, flown with the real-time MPC, the two-period "
                              "descent and the pre-#11 settings (default 6)")
     parser.add_argument("--formulation", choices=("paper", "authors"), default="paper",
@@ -33,23 +33,24 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         default=(0.5, 1.0, 1.5, 2.0, 3.0), metavar="R",
                         help="realtime section: real-time factors of the free-running closed loop over DDS "
                              "(default 0.5 1 1.5 2 3)")
-    parser.add_argument("--rt-periods", type=count(1), default=10, help="realtime section: periods per run (default 10)")
+    parser.add_argument("--rt-periods", type=count(1, 1000), default=10, help="realtime section: periods per run (default 10)")
     parser.add_argument("--rt-controller", default="rt-mpc", metavar="SPEC",
                         help="realtime section: the controller of the free-running loop (default rt-mpc)")
     parser.add_argument("--controller", nargs="+", default=["rt-mpc", "mpc", "open-loop"], metavar="SPEC", dest="controllers",
                         help="controllers section: the controllers flown in-process from the paper's initial state, "
                              "side by side (rt-mpc, mpc, open-loop, MODULE:CLASS, path/to/file.py:CLASS; default rt-mpc mpc open-loop)")
-    parser.add_argument("--controller-periods", type=count(1), default=6,
+    parser.add_argument("--controller-periods", type=count(1, 1000), default=6,
                         help="controllers section: periods per flight (default 6)")
     parser.add_argument("--policy", metavar="FILE", default=None,
                         help="learned section: the policy whose inference is timed (default: the shipped one)")
-    parser.add_argument("--env-batch", type=count(1), default=128,
+    parser.add_argument("--env-batch", type=count(1, 10_000), default=128,
                         help="gym section: flights of the vector environment (default 128)")
-    parser.add_argument("--memory-periods", type=count(0), default=1000,
+    parser.add_argument("--memory-periods", type=count(0, 100_000), default=1000,
                         help="periods of messages for the recorder-memory run (0: skip)")
     parser.add_argument("--json", metavar="FILE",
-                        help="also write the figures to FILE (strict JSON; with one section its keys at the top "
-                             "level, e.g. --only model: single_ms_per_period, batch128_ms_per_period, ...)")
+                        help="also write the figures to FILE (strict JSON, one key per section run, e.g. "
+                             "--only model: {\"model\": {\"single_ms_per_period\": ..., ...}}; the same shape "
+                             "whatever --only selects)")
     add_force(parser)
 
 
@@ -75,7 +76,10 @@ def main(args: argparse.Namespace) -> int:
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}
     if args.json:
-        doc = figures[names[0]] if len(names) == 1 else figures
-        Path(args.json).write_text(json.dumps(doc, indent=2, allow_nan=False) + "\n")
+        Path(args.json).write_text(json.dumps(figures, indent=2, allow_nan=False) + "\n")
         print(f"figures written to {args.json}")
+        empty = [name for name, value in figures.items() if not value]
+        if empty:  # a section that printed figures and wrote none: a gap in the file, said and not a success
+            print(f"fwuav bench: no figures in {args.json} for {', '.join(empty)}", file=sys.stderr)
+            return 1
     return 0

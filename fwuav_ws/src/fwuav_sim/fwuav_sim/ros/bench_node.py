@@ -80,9 +80,9 @@ def recorder_memory(source_bag: Path, loops: int, tmp: Path, rate: float = 1.0) 
     return {"rss": samples, "sent": sent, "recorded": sum(_recorded_counts(tmp / "long").values())}
 
 
-def node_section(args) -> None:
+def node_section(args) -> dict:
     """Sim node + recorder as processes: time per period with every topic published and recorded,
-    then the recorder's memory over a long recording."""
+    then the recorder's memory over a long recording. Returns the figures (``--json``)."""
     import tempfile
 
     import numpy as np
@@ -94,15 +94,18 @@ def node_section(args) -> None:
     print(f"\nsim_node (lock-step, no controller: open loop at full speed) + record_node, {n} periods, "
           "100 substeps, every topic published and recorded")
     print(f"{'run':<32}{'s/period':>16}{'real-time factor':>18}  recorded")
-    walls = []
+    walls, complete, figures = [], [], {"periods": n, "period_s": T, "substeps_per_period": 100}
     with tempfile.TemporaryDirectory(prefix="fwuav-bench-") as tmp:
         for k in range(args.node_repeats):
             r = run_recorded(n, Path(tmp), f"run{k}")
             walls.append(r["wall_per_period_s"])
+            complete.append(bool(r["complete"]))
             status = "all" if r["complete"] else f"INCOMPLETE {r['recorded']} (expected {r['expected']})"
             print(f"{f'run {k + 1}':<32}{walls[-1]:>16.4f}{T / walls[-1]:>17.2f}x  {status}", flush=True)
         med = float(np.median(walls))
         print(f"{'median':<32}{med:>16.4f}{T / med:>17.2f}x")
+        figures.update(wall_per_period_s=walls, median_wall_per_period_s=med, median_real_time_factor=T / med,
+                       every_message_recorded=complete)
         if args.memory_periods:
             loops = max(1, args.memory_periods // n)
             print(f"\nrecord_node memory: the {n}-period bag replayed {loops} times at 1x "
@@ -113,3 +116,6 @@ def node_section(args) -> None:
                 i = min(len(rss) - 1, int(f * (len(rss) - 1)))
                 print(f"  {rss[i][0]:>9d} messages recorded: {rss[i][1]:7.1f} MiB")
             print(f"  sent {m['sent']}, recorded {m['recorded']}")
+            figures["recorder_memory"] = {"periods": loops * n, "rss_mib": [[k, v] for k, v in rss], "sent": m["sent"],
+                                          "recorded": m["recorded"]}
+    return figures
