@@ -56,6 +56,12 @@ def fly_run_here(campaign_json: Path, run_id: int) -> dict:
     return fly_run((cfg, run_id))
 
 
+def read_rows(out: Path) -> list[dict]:
+    import pyarrow.parquet as pq
+
+    return pq.read_table(out / "runs.parquet").to_pylist()
+
+
 def strict_load(path: Path):
     def refuse(token):
         raise AssertionError(f"{path}: non-standard JSON token {token}")
@@ -280,6 +286,46 @@ def _scheduler_address(sched_file: Path, scheduler, log: Path) -> str:
     raise AssertionError(f"no scheduler file {sched_file}:\n{log.read_text()}")
 
 
+def test_runs_whose_controller_raised_are_in_the_table_and_in_every_fraction(tmp_path):
+    """A controller that raises on the far runs (tests/helpers/raising_controller.py) loses them: each is a
+    row with outcome controller_error and the exception in its status, counted in every fraction (they
+    sum to 1 over all runs) and in the summary, named once on stdout; the campaign itself succeeded."""
+    raising = ROOT / "tests" / "helpers" / "raising_controller.py"
+    out = tmp_path / "camp"
+    run = campaign(["--controller", f"{raising}:RaisesWhenFar", "--runs", "12", "--periods", "4", "--scales", "0.25",
+                    "2", "--workers", "1"], out)
+    assert run.returncode == 0, run.stdout + run.stderr
+    rows = read_rows(out)
+    assert [r["run_id"] for r in rows] == list(range(12))
+    lost = [r for r in rows if r["outcome"] == "controller_error"]
+    assert 0 < len(lost) < 12, [r["outcome"] for r in rows]  # the premise: some runs lost, not all
+    for r in lost:
+        assert re.match(r"period [123]: the controller raised ValueError: too far to act: weighted error ", r["status"])
+        assert r["periods_flown"] < 4 and math.isnan(r["final_error"]) and len(r["error"]) == 5
+    summary = strict_load(out / "summary.json")
+    assert summary["controller_errors"] == len(lost) and summary["fraction"]["controller_error"] == len(lost) / 12
+    for s in summary["per_scale"]:
+        here = [r for r in rows if r["scale"] == s["scale"]]
+        assert s["runs"] == len(here) == 6
+        assert s["fraction_controller_error"] == sum(r["outcome"] == "controller_error" for r in here) / 6
+        assert sum(s[f"fraction_{o}"] for o in ("stabilised", "not_stabilised", "left_envelope",
+                                                "controller_error")) == pytest.approx(1.0, abs=1e-12)
+    assert f"fwuav campaign: {len(lost)} of the 12 runs were lost to the controller raising" in run.stdout
+    assert "kept out of the table" not in run.stdout + run.stderr
+
+
+def test_a_scheduler_without_workers_is_refused_with_the_command_that_starts_one(tmp_path):
+    """The hint names the command a user of this project types: ./fwuav exec -- dask worker ADDRESS."""
+    scheduler, address = _scheduler(tmp_path)
+    try:
+        run = campaign(["--controller", "open-loop", "--runs", "2", "--periods", "2", "--scheduler", address],
+                       tmp_path / "camp")
+    finally:
+        stop_group(scheduler)
+    assert run.returncode == 2, run.stdout + run.stderr
+    assert f"no worker connected within 10 s (start some with `./fwuav exec -- dask worker {address}`)" in run.stderr
+
+
 def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
     out = tmp_path / "killed"
     log = tmp_path / "killed.log"
@@ -308,8 +354,8 @@ def test_sigkill_mid_way_then_resume_gives_the_same_table(reference, tmp_path):
 def test_ctrl_c_stops_and_says_how_to_resume(tmp_path):
     out = tmp_path / "interrupted"
     log = tmp_path / "int.log"
-    # 400 runs: far more than finish before the interrupt (open loop, ~1,500 runs/min on 2 workers)
-    proc = start_in_own_group([FWUAV, "campaign", "--controller", "open-loop", "--runs", "400", "--periods", "5",
+    # 100,000 runs: far more than finish before the interrupt (open loop, ~1,500 runs/min on 2 workers: an hour)
+    proc = start_in_own_group([FWUAV, "campaign", "--controller", "open-loop", "--runs", "100000", "--periods", "5",
                                "--workers", "2", "-o", str(out)], log)
     try:
         end = time.monotonic() + 240

@@ -187,3 +187,27 @@ def test_the_example_stabilises_the_paper_closed_loop_offline():
 def test_every_built_in_controller_is_documented():
     text = (ROOT / "docs" / "controllers.md").read_text()
     assert all(f"`{name}`" in text for name in BUILT_IN)
+
+
+def test_a_controller_that_raises_loses_the_flight_or_raises_as_asked():
+    """fly(on_error="stop") ends the flight where the controller raised, as a flight it lost (the campaign's
+    controller_error rows); on_error="raise" (the default) passes the exception on."""
+    from fwuav_mpc.control.controller import Controller
+    from fwuav_mpc.control.loop import fly
+
+    class FailsAtPeriod2(Controller):
+        def compute(self, boundary):
+            if boundary.period == 2:
+                raise ValueError("no answer for period 2")
+            return self.setup.zero_knots()
+
+    setup = ControlSetup()
+    lost = fly(FailsAtPeriod2(setup), 5, on_error="stop")
+    assert lost.controller_failed and lost.status == "period 2: the controller raised ValueError: no answer for period 2"
+    assert lost.periods_flown == 2 and len(lost.commands) == len(lost.compute_s) == len(lost.boundaries) == 2
+    assert [b.period for b in lost.boundaries] == [0, 1]
+    assert lost.errors == fly(FailsAtPeriod2(setup), 2).errors  # the periods before were flown as without the fault
+    with pytest.raises(ValueError, match="no answer for period 2"):
+        fly(FailsAtPeriod2(setup), 5)
+    with pytest.raises(ValueError, match="on_error: must be one of raise, stop"):
+        fly(FailsAtPeriod2(setup), 1, on_error="ignore")

@@ -21,7 +21,7 @@ import threading
 import time
 import traceback
 import uuid
-from typing import Any, Callable, Iterator, NamedTuple, Sequence
+from typing import Any, Callable, Iterable, Iterator, NamedTuple
 
 #: Accepted scheduler addresses: Dask's tcp:// or tls:// with a host and a port.
 ADDRESS = re.compile(r"^(tcp|tls)://(\[[0-9a-fA-F:.]+\]|[A-Za-z0-9_.-]+):(\d{1,5})$")
@@ -61,6 +61,10 @@ def _rss_bytes() -> int:
 
 #: How often [s] a waiting ``map_unordered`` or ``first_done`` looks for finished items.
 POLL_S = 0.05
+#: Items submitted ahead per worker (map_unordered), and at least this many in all.
+IN_FLIGHT_PER_WORKER, IN_FLIGHT_MIN = 4, 16
+#: How often [s] map_unordered looks at the number of workers again to size its window.
+WINDOW_REFRESH_S = 2.0
 
 
 class DeferredSigint:
@@ -247,7 +251,7 @@ class Engine:
         while self.n_workers < 1:
             if time.monotonic() > end:
                 raise EngineError(f"--scheduler {self.scheduler}: no worker connected within "
-                                  f"{self.connect_timeout_s:g} s (start some with `dask worker {self.scheduler}`)")
+                                  f"{self.connect_timeout_s:g} s (start some with `./fwuav exec -- dask worker {self.scheduler}`)")
             time.sleep(POLL_S * 4)
 
     def check_environment(self) -> None:
@@ -302,40 +306,57 @@ class Engine:
         """``fn(*args)`` on a worker (run every time, never cached); a Dask future (``.result()``)."""
         return self.client.submit(fn, *args, pure=False)
 
-    def map_unordered(self, fn: Callable[[Any], Any], items: Sequence, key_prefix: str = "item") -> Iterator[Done]:
+    def map_unordered(self, fn: Callable[[Any], Any], items: Iterable, key_prefix: str = "item") -> Iterator[Done]:
         """Submit ``fn(item)`` for every item; yield a Done per item as it finishes (any order).
 
-        A function that raises yields Done with ``error`` set (the others go on). Leaving the loop
-        early (break, an exception, Ctrl-C) cancels whatever has not finished. The wait between
-        items is a ``time.sleep`` poll, where a Ctrl-C raises KeyboardInterrupt at once; the Dask
-        calls (a result, the cancel) hold it until they return (``_blocking``).
+        At most ``IN_FLIGHT_PER_WORKER`` items per worker (and at least ``IN_FLIGHT_MIN``) are submitted
+        at a time, the next one as each finishes: a million-run campaign holds a window of futures on the
+        scheduler, not a million. A function that raises yields Done with ``error`` set (the others go
+        on). Leaving the loop early (break, an exception, Ctrl-C) cancels whatever has not finished. The
+        wait between items is a ``time.sleep`` poll, where a Ctrl-C raises KeyboardInterrupt at once;
+        the Dask calls (a result, the cancel) hold it until they return (``_blocking``).
         """
         from distributed import as_completed
 
         futures, token = {}, uuid.uuid4().hex[:8]
-        for i, item in enumerate(items):  # submit only queues a message: no blocking call
-            fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
-            futures[fut.key] = (i, item, fut)
-        pending = set(futures)
-        finished = as_completed([f for _, _, f in futures.values()])
+        todo = iter(enumerate(items))
+        finished = as_completed()
+
+        def submit_next() -> bool:  # submit only queues a message: no blocking call
+            for i, item in todo:
+                fut = self.client.submit(fn, item, key=f"{key_prefix}-{i}-{token}", pure=False)
+                futures[fut.key] = (i, item, fut)
+                finished.add(fut)
+                return True
+            return False
+
+        def fill() -> float:  # up to the window of the workers connected now (a cluster may grow)
+            window = max(IN_FLIGHT_MIN, IN_FLIGHT_PER_WORKER * self.n_workers)
+            while len(futures) < window and submit_next():
+                pass
+            return time.monotonic()
+
+        filled = fill()
         try:
             while not finished.is_empty():
+                if time.monotonic() - filled > WINDOW_REFRESH_S:
+                    filled = fill()
                 if not finished.has_ready():
                     time.sleep(POLL_S)
                     continue
                 fut = next(finished)
-                i, item, _ = futures[fut.key]
-                pending.discard(fut.key)
+                i, item, _ = futures.pop(fut.key)
                 try:
                     result, error = _blocking(fut.result), None
                 except Exception as exc:  # noqa: BLE001 - the function's failure is data here
                     result, error = None, _task_error(exc)
                 fut.release()
+                submit_next()
                 yield Done(i, item, result, error)
         finally:
-            if pending and self.client is not None:
+            if futures and self.client is not None:  # submitted, not finished
                 try:
-                    _blocking(self.client.cancel, [futures[k][2] for k in pending])
+                    _blocking(self.client.cancel, [f for _, _, f in futures.values()])
                 except Exception:  # noqa: BLE001 - the scheduler may already be gone
                     pass
 

@@ -24,6 +24,7 @@ class Flight(NamedTuple):
     compute_s: list[float]
     status: str | None
     boundaries: list[Boundary]
+    controller_failed: bool = False  #: the flight stopped because the controller raised (fly's on_error "stop")
 
     @property
     def periods_flown(self) -> int:
@@ -41,9 +42,18 @@ def sim_settings(setup: ControlSetup) -> SimSettings:
                        delta_rates=setup.rates)
 
 
-def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> Flight:
+ON_ERROR = ("raise", "stop")
+
+
+def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_error: str = "raise") -> Flight:
     """Fly ``periods`` periods from ``initial`` (a scenario or its name; its kinematics are the
-    hover kinematics Delta acts on) under ``controller``, whose setup says how the plant runs."""
+    hover kinematics Delta acts on) under ``controller``, whose setup says how the plant runs.
+
+    on_error: what an exception of the controller (or an invalid answer, ControllerError) does:
+    "raise" passes it on; "stop" ends the flight there as a flight the controller lost
+    (``controller_failed``, the error in ``status``): a campaign's row, counted like any other."""
+    if on_error not in ON_ERROR:
+        raise ValueError(f"on_error: must be one of {', '.join(ON_ERROR)}, got {on_error!r}")
     setup: ControlSetup = controller.setup
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, sim_settings(setup))
@@ -52,7 +62,13 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial") -> 
         boundary = setup.boundary(session.period_index, session.period_start_s, session.state)
         boundaries.append(boundary)
         t0 = time.perf_counter()
-        command = compute_checked(controller, boundary)
+        try:
+            command = compute_checked(controller, boundary)
+        except Exception as exc:
+            if on_error == "raise":
+                raise
+            status = f"period {session.period_index}: the controller raised {type(exc).__name__}: {exc}"
+            return Flight(errors, commands, compute_s, status, boundaries[:-1], controller_failed=True)
         compute_s.append(time.perf_counter() - t0)
         commands.append(command)
         out = session.fly_period(command.delta)

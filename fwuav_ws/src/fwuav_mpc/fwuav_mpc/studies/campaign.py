@@ -260,10 +260,10 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     k = run_id % len(cfg.scales)
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)
-    flight = fly(controller, cfg.periods, replace(orbit, state0=perturbed_state(orbit.state0, d)))
+    flight = fly(controller, cfg.periods, replace(orbit, state0=perturbed_state(orbit.state0, d)), on_error="stop")
     errors = flight.padded_errors(cfg.periods)
     deltas = [c.delta for c in flight.commands]
-    outcome = ("left_envelope" if flight.status is not None
+    outcome = ("controller_error" if flight.controller_failed else "left_envelope" if flight.status is not None
                else "stabilised" if errors[-1] <= cfg.tolerance else "not_stabilised")
     times = flight.compute_s
     row = {"run_id": run_id, "seed": cfg.seed, "scale_index": k, "scale": scale}
@@ -390,7 +390,8 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
     """Fly the missing runs of 0..runs-1 on an started Engine; parts written as runs finish. Exit code."""
     from fwuav_sim.engine import Progress
 
-    todo = [r for r in range(runs) if r not in done_ids(out)]
+    done = done_ids(out)  # once: it reads the table and lists the parts
+    todo = [r for r in range(runs) if r not in done]
     already = runs - len(todo)
     print(f"fwuav campaign: {runs} runs ({already} already in {out}, {len(todo)} to fly), controller "
           f"{cfg.controller}, {cfg.periods} periods, preset {cfg.preset}, scales "
@@ -421,6 +422,7 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
     wall = time.perf_counter() - t0
     n = consolidate(out, cfg)
     flown = len(todo) - len(errors)
+    lost = controller_errors(out)
     timing = {"wall_s": wall, "runs_flown": flown, "runs_per_min": flown / wall * 60.0 if wall > 0 and flown else None,
               "workers": engine.n_workers, "engine": engine.describe(), "controller": cfg.controller,
               "periods": cfg.periods, "loadavg_start": load0, "loadavg_end": _loadavg(), "cpu_count": os.cpu_count(),
@@ -435,8 +437,19 @@ def run_campaign(cfg: CampaignConfig, runs: int, out: Path, engine, resume_hint:
     rate = f"{timing['runs_per_min']:.2f} runs/min" if timing["runs_per_min"] else "no runs flown"
     print(f"fwuav campaign: {n} runs in {out / TABLE}; this session {flown} in {wall:.0f} s ({rate}); "
           f"summary.json and figures written", flush=True)
+    if lost:
+        print(f"fwuav campaign: {len(lost)} of the {n} runs were lost to the controller raising (outcome "
+              f"controller_error, in the table and in every fraction), e.g. run {lost[0][0]}: {lost[0][1]}",
+              flush=True)
     if errors:
-        print(f"fwuav campaign: {len(errors)} runs failed (kept out of the table), e.g. {errors[0]}\n"
-              f"Rerun to retry them:\n  {resume_hint}", file=sys.stderr)
+        print(f"fwuav campaign: {len(errors)} runs failed outside the controller (kept out of the table), e.g. "
+              f"{errors[0]}\nRerun to retry them:\n  {resume_hint}", file=sys.stderr)
         return 1
     return 0
+
+
+def controller_errors(out: Path) -> list[tuple[int, str]]:
+    """(run id, status) of the table's runs whose controller raised (outcome controller_error)."""
+    cols = read_table(out).select(["run_id", "outcome", "status"]).to_pydict() if (out / TABLE).exists() else {}
+    return [(r, st) for r, o, st in zip(cols.get("run_id", []), cols.get("outcome", []), cols.get("status", []))
+            if o == "controller_error"]

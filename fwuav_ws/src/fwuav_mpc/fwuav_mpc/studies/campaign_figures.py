@@ -46,7 +46,7 @@ def write_outputs(table, out: Path) -> dict:
 
     fig, ax = plt.subplots(figsize=(6, 4))
     x = [s["scale"] for s in per_scale]
-    for o, style in zip(OUTCOMES, ("o-", "s--", "^:")):
+    for o, style in zip(OUTCOMES, ("o-", "s--", "^:", "d-.")):
         ax.plot(x, [s[f"fraction_{o}"] for s in per_scale], style, label=o.replace("_", " "))
     ax.set_xscale("log")
     ax.set_ylim(-0.03, 1.03)
@@ -61,7 +61,7 @@ def write_outputs(table, out: Path) -> dict:
     e0, ef = np.array(cols["initial_error"], float), np.array(cols["final_error"], float)
     outcome = np.array(cols["outcome"], dtype=object)
     fig, ax = plt.subplots(figsize=(5.5, 5))
-    for o, mk in zip(OUTCOMES, ("o", "s", "x")):
+    for o, mk in zip(OUTCOMES, ("o", "s", "x", "d")):
         m = (outcome == o) & np.isfinite(ef)
         if m.any():
             ax.scatter(e0[m], ef[m], s=12, marker=mk, label=o.replace("_", " "))

@@ -11,7 +11,7 @@ import numpy as np
 from fwuav_sim.outputs import finite
 
 #: A run's outcome, the ``outcome`` column of runs.parquet.
-OUTCOMES = ("stabilised", "not_stabilised", "left_envelope")
+OUTCOMES = ("stabilised", "not_stabilised", "left_envelope", "controller_error")
 
 
 def summarize(table, bound_from: int = 10) -> dict:
@@ -46,25 +46,28 @@ def summarize(table, bound_from: int = 10) -> dict:
                           **{f"fraction_{o}": float(np.mean(outcome[m] == o)) for o in OUTCOMES},
                           "error_by_period": band})
     left = outcome == "left_envelope"
-    bound = {"from_period": bound_from, "value": None, "runs": 0, "left_envelope_excluded": 0, "note": None}
+    lost = left | (outcome == "controller_error")  # no errors after the run stopped
+    bound = {"from_period": bound_from, "value": None, "runs": 0, "left_envelope_excluded": 0,
+             "controller_error_excluded": 0, "note": None}
     decay = {"value": None, "runs": 0, "note": None}
     if periods < bound_from:
         bound["note"] = f"needs at least {bound_from} periods; the table has {periods}"
         decay["note"] = "needs the ultimate bound"
     else:
         start_low = E[:, 0] < 1.0
-        ok = start_low & ~left
-        bound.update(runs=int(ok.sum()), left_envelope_excluded=int((start_low & left).sum()))
+        ok = start_low & ~lost
+        bound.update(runs=int(ok.sum()), left_envelope_excluded=int((start_low & left).sum()),
+                     controller_error_excluded=int((start_low & lost & ~left).sum()))
         if ok.any():
             b = float(np.max(E[ok, bound_from:]))
             bound["value"] = b
             rates = []
-            for e in E[(E[:, 0] > b) & ~left]:
+            for e in E[(E[:, 0] > b) & ~lost]:
                 for k in range(1, periods + 1):
                     rates.append((math.log(e[0]) - math.log(e[k])) / k)
                     if e[k] <= b:
                         break
-            decay["runs"] = int(((E[:, 0] > b) & ~left).sum())
+            decay["runs"] = int(((E[:, 0] > b) & ~lost).sum())
             if rates:
                 decay["value"] = float(min(rates))
             else:
@@ -75,6 +78,7 @@ def summarize(table, bound_from: int = 10) -> dict:
     meta = (table.schema.metadata or {}).get(b"fwuav.campaign")
     return {"runs": n, "periods": periods, "campaign": json.loads(meta) if meta else None,
             "fraction": {o: float(np.mean(outcome == o)) if n else None for o in OUTCOMES},
+            "controller_errors": int(np.sum(outcome == "controller_error")),
             "per_scale": per_scale, "ultimate_bound": bound, "decay_rate_per_period": decay}
 
 

@@ -383,7 +383,8 @@ def fly_round(cfg: TrainConfig, out: Path, engine, round_: int, policy: Policy |
     """The missing flights of one round, labelled on the engine; None when all are in, else an exit code."""
     from fwuav_sim.engine import Progress
 
-    todo = [r for r in range(cfg.runs_per_round) if r not in done_runs(out, round_, cfg.runs_per_round)]
+    done = done_runs(out, round_, cfg.runs_per_round)  # once: it looks at every label file
+    todo = [r for r in range(cfg.runs_per_round) if r not in done]
     already = cfg.runs_per_round - len(todo)
     pilot = f"the expert ({cfg.expert})" if policy is None else f"the policy of round {round_ - 1}"
     print(f"fwuav train: round {round_}: {cfg.runs_per_round} flights of {cfg.periods} periods flown by {pilot}"

@@ -45,7 +45,8 @@ def main(args: argparse.Namespace) -> int:
           + ", ".join(FIGURES))
     for p in s["per_scale"]:
         print(f"  scale {p['scale']:<8g} {p['runs']:5d} runs: stabilised {p['fraction_stabilised']:.3f}, "
-              f"not {p['fraction_not_stabilised']:.3f}, left the envelope {p['fraction_left_envelope']:.3f}")
+              f"not {p['fraction_not_stabilised']:.3f}, left the envelope {p['fraction_left_envelope']:.3f}"
+              + (f", controller error {p['fraction_controller_error']:.3f}" if p.get("fraction_controller_error") else ""))
     b, d = s["ultimate_bound"], s["decay_rate_per_period"]
     print(f"  ultimate bound (k >= {b['from_period']}): {b['value'] if b['value'] is not None else b['note']}"
           f"; decay rate: {d['value'] if d['value'] is not None else d['note']}")
