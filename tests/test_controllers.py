@@ -59,11 +59,12 @@ def test_the_example_as_a_node_against_the_simulator(tmp_path, ros_env, offline)
                ros_env, tmp_path)
     try:
         sim.wait_for(r"waiting up to 120 s for a controller", timeout=240)
-        ctl = Proc("controller", [sys.executable, "-m", "fwuav_mpc.ros.controller_node",
-                                  *ros_argv({"controller": EXAMPLE, "periods": 3})], ros_env, tmp_path)
+        ctl = Proc("controller", [str(ROOT / "fwuav"), "controller", "--controller", EXAMPLE, "--periods", "3"],
+                   ros_env, tmp_path)  # as a user types it (the issue: "--periods N ... never exits")
         try:
             assert sim.wait(timeout=300) == 0, sim.output()
             assert listener.wait(timeout=300) == 0, listener.output()
+            assert ctl.wait(timeout=120) == 0, ctl.output()  # periods:=3: it ends by itself once boundary 3 came
         finally:
             ctl.interrupt()
     finally:
@@ -76,6 +77,7 @@ def test_the_example_as_a_node_against_the_simulator(tmp_path, ros_env, offline)
     assert "the simulator's" not in log, log  # the contract matched this node's setup
     assert "refused" not in sim_log and "no command" not in sim_log and "no controller" not in sim_log, sim_log
     assert "controller ready" in log and "FALLBACK" not in log and "period 2: " in log
+    assert "controller: done: answered periods 0-2, and boundary 3 arrived" in log and "stopped by" not in log
 
 
 def test_a_controller_node_names_a_contract_it_does_not_meet(tmp_path, ros_env):

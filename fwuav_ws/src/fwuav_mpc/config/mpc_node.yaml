@@ -23,7 +23,7 @@ fwuav_mpc:
     sixth_control: ""
     # whether the plant's joint motion carries dDelta/dt: with | without (the authors' kinematics; fly it with sim_node delta_rates:=without); empty: the reference's; docs/model.md §3.3 (a string)
     delta_rates: ""
-    # answer periods 0 .. periods-1 only; 0 = every period (an integer in [0, 10000000])
+    # answer periods 0 .. periods-1, then exit once boundary `periods` arrives (the last command was flown); 0 = every period, until stopped (an integer in [0, 10000000])
     periods: 0
     # answer one period ahead, from the next boundary state predicted with the command sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each command before its period starts; docs/model.md §8.3 (true or false)
     ahead: false

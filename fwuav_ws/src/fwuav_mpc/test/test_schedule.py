@@ -147,3 +147,22 @@ def test_lockstep_checks_every_boundary_against_its_prediction(orbit, setup):
     x2_zero = flown(orbit, setup, BodyState.from_vector(x1), setup.T_s, np.zeros((6, setup.n_s + 1)))
     gap = s.on_boundary(2, 2 * setup.T_s, BodyState.from_vector(x2_zero))
     assert gap == pytest.approx(np.linalg.norm(setup.W_x * (x2_zero - x2)), rel=1e-9) and gap > PREDICTION_TOL
+
+
+@pytest.mark.parametrize("ahead", [0, 2])
+def test_done_once_every_period_is_answered_and_the_boundary_after_the_last_arrived(orbit, setup, ahead):
+    """periods = 2: the node may exit once periods 0 and 1 are answered and boundary 2 has arrived (the
+    simulator flew the last command), not before; without a number of periods, never."""
+    s = AnswerSchedule(setup, periods=2, ahead=ahead)
+    T = setup.T_s
+    for p in range(2):
+        s.on_boundary(p, p * T, orbit.state0)
+        answer_all(s, setup)
+        assert not s.done()  # boundary p + 1 has not arrived yet
+    s.on_boundary(2, 2 * T, orbit.state0)
+    assert answer_all(s, setup) == [] and s.done()
+    forever = AnswerSchedule(setup, periods=0, ahead=ahead)
+    for p in range(4):
+        forever.on_boundary(p, p * T, orbit.state0)
+        answer_all(forever, setup)
+    assert not forever.done()

@@ -76,6 +76,12 @@ class AnswerSchedule:
             return None
         return float(np.linalg.norm(self.setup.W_x * (state.to_vector() - predicted.to_vector())))
 
+    def done(self) -> bool:
+        """With ``periods`` > 0: every period 0 .. periods-1 answered and the boundary after the last one
+        received (its command was flown); never without ``periods``."""
+        return (self.periods > 0 and all(p in self.commands for p in range(self.periods))
+                and self.previous is not None and self.previous[0] >= self.periods)
+
     def sent(self, period: int, knots: np.ndarray) -> None:
         self.commands[period] = np.asarray(knots, dtype=float)
 

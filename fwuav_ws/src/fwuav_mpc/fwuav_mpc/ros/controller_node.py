@@ -58,7 +58,8 @@ COMMON = [
           "empty: the MPC formulation's (psi_0 for paper, psi_m for authors)"),
     Param("delta_rates", "", "whether the plant's joint motion carries dDelta/dt: with | without (the authors' "
           "kinematics; fly it with sim_node delta_rates:=without); empty: the reference's; docs/model.md §3.3"),
-    Param("periods", 0, "answer periods 0 .. periods-1 only; 0 = every period", (0, 10_000_000)),
+    Param("periods", 0, "answer periods 0 .. periods-1, then exit once boundary `periods` arrives (the last "
+          "command was flown); 0 = every period, until stopped", (0, 10_000_000)),
     Param("ahead", False, "answer one period ahead, from the next boundary state predicted with the command "
           "sent, so that a free-running simulator (sim_node lockstep:=false wait_first_command:=true) has each "
           "command before its period starts; docs/model.md §8.3"),
@@ -179,7 +180,8 @@ class ControllerNode(Node):
         if gap is not None:
             self.gaps[msg.period_index] = gap
             print(f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
-                  + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else ""), flush=True)
+                  + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else
+                     f": as predicted, period {msg.period_index - 1} flew its command"), flush=True)
 
     def _why_off(self, period: int) -> str:
         if period not in self.schedule.commands:
@@ -205,7 +207,11 @@ class ControllerNode(Node):
         T = self.setup.T_s
         why = f"{cmd.message}; compute {wall:.3g} s = {wall / T:.3g} T"  # compute time / flapping period
         if period in self.gaps:  # was the previous command flown? (schedule.AnswerSchedule.on_boundary)
-            why += f"; boundary {period} {self.gaps[period]:.3g} from its prediction"
+            gap = self.gaps[period]
+            why += (f"; boundary {period} as predicted (weighted distance {gap:.2g}: period {period - 1} flew its "
+                    f"command)" if gap <= PREDICTION_TOL else
+                    f"; boundary {period} is {gap:.3g} (weighted) from its prediction: period {period - 1} did not "
+                    f"fly as predicted")
         self.schedule.sent(period, cmd.delta)
         cost = f"J {cmd.cost_at_zero:.4g} -> {cmd.cost:.4g} " if np.isfinite(cmd.cost) else ""
         horizon = f" ({cmd.horizon})" if cmd.horizon else ""
@@ -235,6 +241,10 @@ class ControllerNode(Node):
                 else:
                     answers.append(self.answer(job.period, job.t0_s, job.state))
             self.publish(answers)
+            if self.schedule.done():  # -p periods:=N: the last command was flown (boundary N arrived)
+                print(f"{self.label}: done: answered periods 0-{self.schedule.periods - 1}, and boundary "
+                      f"{self.schedule.periods} arrived", flush=True)
+                return 0
         return 0
 
 

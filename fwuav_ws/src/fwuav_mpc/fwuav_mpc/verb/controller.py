@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import add_ros_arguments, run_node
+from fwuav_sim.verb import add_ros_arguments, count, run_node
 
 NAME = "controller"
 HELP = "run a controller as a node (rt-mpc, mpc, open-loop or your own MODULE:CLASS) against ./fwuav sim"
@@ -17,7 +17,7 @@ DESCRIPTION = ("Answers every period boundary of the simulator with the controll
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--controller", default=None, metavar="SPEC",
                         help="rt-mpc (default), mpc, open-loop, MODULE:CLASS or path/to/file.py:CLASS")
-    parser.add_argument("--periods", type=int, help="answer only periods 0 .. N-1 (default: all)")
+    parser.add_argument("--periods", type=count(0, 10_000_000), help="answer periods 0 .. N-1, then exit once the simulator has flown the last (default: every period, until Ctrl-C)")
     parser.add_argument("--ahead", action="store_true", default=None,
                         help="answer one period ahead (for a free-running simulator with wait_first_command)")
     add_ros_arguments(parser)
