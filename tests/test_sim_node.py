@@ -262,8 +262,10 @@ def test_replay_sends_the_recorded_sequence(open_loop, tmp_path, ros_env):
     listener = Proc.helper("listener", HELPERS / "state_listener.py", [str(n), "60"], ros_env, tmp_path)
     listener.wait_for("ready")
     replay = Proc.node("replay", "fwuav_sim.ros.replay_node", {"bag": str(open_loop["bag"]), "rate": 0.0,
-                                                            "wait_for_subscribers": 1}, ros_env, tmp_path)
+                                                            "topics": ["/fwuav/body_state"], "wait_for_subscribers": 1},
+                       ros_env, tmp_path)  # the listener takes the body state only
     assert replay.wait() == 0, replay.output()
+    assert "starting anyway" not in replay.output()  # it waited for the listener, not for its timeout
     assert listener.wait() == 0, listener.output()
     got = json.loads(listener.output().strip().splitlines()[-1])
     rec = body_states_mcap(open_loop["bag"])
@@ -305,6 +307,28 @@ def test_parameters_load_from_a_params_file(tmp_path, ros_env):
     assert done, sim.output()
     T = 1.0 / yaml.safe_load(resolve("hover_no_abdomen").read_text())["kinematics"]["f"]
     assert float(done.group(1)) >= 0.95 * 3 * T  # free-running at 1x: paced by the wall clock
+
+
+def test_a_recorder_started_after_the_replay_gets_every_message(open_loop, tmp_path, ros_env):
+    """./fwuav replay waits by default until every replayed topic has a subscriber (here with a timeout of
+    600 s, ~100x a recorder's start-up under load): a recorder started once the replay is waiting
+    records every message of the bag, the first substeps too."""
+    replay = Proc("replay", [str(Path(__file__).resolve().parent.parent / "fwuav"), "replay", str(open_loop["bag"]),
+                             "--rate", "0", "--startup-timeout", "600"], ros_env, tmp_path)
+    rec = None
+    try:
+        replay.wait_for(r"waiting up to 600 s for 1 subscriber\(s\) on every replayed topic", timeout=240)
+        rec = Proc.node("late_recorder", "fwuav_sim.ros.record_node", {"output": str(tmp_path / "copy")}, ros_env,
+                        tmp_path)
+        assert replay.wait(timeout=900) == 0, replay.output()
+    finally:
+        replay.kill()
+        if rec:
+            rec.interrupt()
+    assert "starting anyway" not in replay.output(), replay.output()
+    source = Counter(m.topic for m in BagReader(open_loop["bag"]).messages())
+    copy = Counter(m.topic for m in BagReader(tmp_path / "copy").messages())
+    assert copy == source and copy["/fwuav/body_state"] == 3 * S + 1, (copy, source)
 
 
 def test_replay_refuses_a_topic_not_in_the_bag(open_loop, tmp_path, ros_env):

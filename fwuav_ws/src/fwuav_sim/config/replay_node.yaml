@@ -15,7 +15,7 @@ fwuav_replay:
     topics: [""]
     # replay the bag this many times (an integer in [1, 1000000])
     loop: 1
-    # before the first message, wait for this many subscribers on any replayed topic (an integer in [0, 1000])
+    # before the first message, wait until every replayed topic has this many subscribers (1: a recorder started after the replay gets every message); 0 = start at once (an integer in [0, 1000])
     wait_for_subscribers: 0
     # longest wait for those subscribers [s] (a number in [0, 3600])
     startup_timeout_s: 10.0

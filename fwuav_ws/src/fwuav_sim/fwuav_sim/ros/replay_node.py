@@ -29,8 +29,8 @@ PARAMS = [
     Param("rate", 1.0, "replay speed, multiple of recorded time; 0 = as fast as possible", (0.0, 1e6)),
     Param("topics", [""], "topics to replay; empty = all"),
     Param("loop", 1, "replay the bag this many times", (1, 1_000_000)),
-    Param("wait_for_subscribers", 0, "before the first message, wait for this many subscribers on any replayed "
-          "topic", (0, 1000)),
+    Param("wait_for_subscribers", 0, "before the first message, wait until every replayed topic has this many "
+          "subscribers (1: a recorder started after the replay gets every message); 0 = start at once", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
 ]
 
@@ -69,7 +69,9 @@ class ReplayNode(Node):
         node_runtime.spin_for(self.executor_, seconds, done, stop)
 
     def _subscribers(self) -> int:
-        return max(p.get_subscription_count() for p in self.pubs.values())
+        """The fewest subscribers of any replayed topic (a recorder subscribes to each of them; a /clock
+        synthesized here is not a recorded topic and is not counted)."""
+        return min(p.get_subscription_count() for t, p in self.pubs.items() if not (t == CLOCK and self.synth_clock))
 
     def _play_once(self, stop) -> int:
         wall0 = t0 = last_clock = None
@@ -92,8 +94,13 @@ class ReplayNode(Node):
 
     def run(self, stop) -> int:
         if self.wait_subscribers:
+            self.get_logger().info(f"waiting up to {self.startup_timeout_s:g} s for {self.wait_subscribers} "
+                                   f"subscriber(s) on every replayed topic (wait_for_subscribers 0: start at once)")
             self._spin_for(self.startup_timeout_s, lambda: self._subscribers() >= self.wait_subscribers, stop)
-            self._spin_for(0.2, stop=stop)
+            if self._subscribers() < self.wait_subscribers:
+                self.get_logger().warning(f"only {self._subscribers()} of {self.wait_subscribers} subscribers on "
+                                          f"every replayed topic after {self.startup_timeout_s:g} s: starting anyway")
+            self._spin_for(0.2, stop=stop)  # let the reliable writers finish matching
         n = 0
         for _ in range(self.loops):
             n += self._play_once(stop)
