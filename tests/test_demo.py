@@ -48,7 +48,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
         out.mkdir()  # an existing empty folder is a fine place to write (a non-empty one is refused)
     run = demo(out, ros_env, "--controller", "mpc", "--periods", "1", "--max-jacobians", "1", "--variant", variant)
     assert run.returncode == 0, run.stdout + run.stderr
-    for name in ("bag/metadata.yaml", "fig4_mpc.png", "fig4_mpc.svg", "error.png", "error.svg", "summary.json",
+    for name in ("bag/metadata.yaml", "fig4.png", "fig4.svg", "error.png", "error.svg", "summary.json",
                  "uncontrolled.npz", "scenario.yaml", "logs/sim.log", "logs/mpc.log", "logs/record.log"):
         assert (out / name).exists(), name
     summary = _strict((out / "summary.json").read_text())
@@ -81,7 +81,7 @@ def test_demo_writes_bag_figures_and_summary(tmp_path, ros_env, variant, error0)
     assert " T" in s[0]["message"] and "compute " in s[0]["message"]  # the ratio, as the status says it
     assert "weighted error ||W_x o (X - X_d)|| at the period boundaries" in run.stdout
     assert "period 0: J" in run.stdout and "outcome: STABILISED" in run.stdout
-    svg = (out / "fig4_mpc.svg").read_text()  # Delta in the unit of every command and flag
+    svg = (out / "fig4.svg").read_text()  # Delta in the unit of every command and flag
     assert "[rad]" in svg  # the Delta panel's axis (angular velocity is [rad/s], attitude [deg])
     assert "refused" not in (out / "logs" / "sim.log").read_text()
 
@@ -201,47 +201,50 @@ def test_outcome_rules():
 
 
 def test_free_running_loop_flies_the_lockstep_flight_when_every_command_is_on_time(tmp_path, ros_env):
-    """--real-time-factor 0.02 (a period lasts 4.3 s of wall time, ~20x a solve of this small budget,
-    one descent): the MPC solves two periods ahead from the boundary it predicts, the
-    simulator runs free after the first command, every period flies its own command (flown again
-    offline from the recorded states), and the boundary errors are those of the in-process lock-step
-    loop with the same solver settings."""
-    from fwuav_mpc.studies.bench import closed_loop
-    from fwuav_mpc.control.solver import SolverOptions
-    from fwuav_mpc.control.problem import problem_from
-    from fwuav_sim.scenario import load_scenario
+    """--real-time-factor 0.02 with the learned controller: a period lasts 4.25 s of wall time, ~10^4 x the
+    controller's compute (55-81 us) and ~100 x the simulator's own work per period (~40 ms with every topic
+    published and recorded), so no load makes a command late. The controller answers two periods ahead
+    from the boundary it predicts, the simulator runs free after the first command, every period flies
+    its own command (each re-flown offline from the recorded states), the controller finds each boundary
+    where it predicted it, and the boundary errors are those of the same policy flown in-process in
+    lock-step. (How fast the loop can run is a benchmark: ./fwuav bench --only realtime.)"""
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.learned import LearnedController
+    from fwuav_mpc.control.loop import fly
 
     out = tmp_path / "run"
-    budget = {"extra_starts": 0}  # one descent (0.2 s here; with one Jacobian too it does not stabilise)
-    run = demo(out, ros_env, "--controller", "mpc", "--periods", "2", "--real-time-factor", "0.02",
-               *(f"--{k.replace('_', '-')}={v}" for k, v in budget.items()))
+    run = demo(out, ros_env, "--controller", "learned", "--periods", "3", "--real-time-factor", "0.02")
     assert run.returncode == 0, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
     assert summary["outcome"] == "stabilised" and summary["periods_flown_without_their_command"] == []
     assert summary["real_time_factor"] == 0.02 and "free-running" in summary["mode"]
-    lockstep = closed_loop(problem_from(load_scenario("hover_abdomen")), SolverOptions(**budget), 2)["errors"]
+    assert summary["controller"] == "learned" and summary["solves"][0]["message"].startswith("learned policy")
     flown = [b["error_controlled"] for b in summary["boundaries"]]
-    np.testing.assert_allclose(flown, lockstep, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(flown, fly(LearnedController(ControlSetup()), 3).errors, rtol=0, atol=1e-9)
     sim_log = (out / "logs" / "sim.log").read_text()
     assert "no command at its start" not in sim_log and "refused" not in sim_log and "(0.02x real time)" in sim_log
-    # the MPC node found boundary 1 where it predicted it (period 0 flown with its command)
-    gap = re.search(r"mpc: boundary 1 is (\S+) \(weighted\) from its prediction$", (out / "logs" / "mpc.log").read_text(),
-                    re.M)
-    assert gap and float(gap.group(1)) < 1e-9, (out / "logs" / "mpc.log").read_text()
+    log = (out / "logs" / "controller.log").read_text()
+    for p in (1, 2):  # the controller found each boundary where it predicted it: its period flew its command
+        gap = re.search(rf"controller: boundary {p} is (\S+) \(weighted\) from its prediction: as predicted, "
+                        rf"period {p - 1} flew its command$", log, re.M)
+        assert gap and float(gap.group(1)) < 1e-9, log
 
 
-def test_free_running_loop_too_fast_for_the_solver_says_so(tmp_path, ros_env):
-    """--real-time-factor 5 (17 ms of wall time per period) with the two-period MPC (1-2 s per solve):
-    periods 0-2 are answered at the first boundary, which the simulator waits at, and published together;
-    period 3's command, solved from boundary 1, arrives after its period began; the simulator flies it
-    with Delta = 0 and the demo names it and fails."""
+def test_free_running_loop_with_a_late_command_says_so(tmp_path, ros_env):
+    """--real-time-factor 5, with a controller whose answer for period 3 waits until the simulator has
+    finished (tests/helpers/late_controller.py: late by construction, not by a wall-clock margin): periods
+    0-2 are answered at the first boundary, which the simulator waits at; period 3's command arrives after
+    its period began; the simulator flies it with Delta = 0, and the demo names it and fails."""
     out = tmp_path / "run"
-    run = demo(out, ros_env, "--controller", "mpc", "--periods", "4", "--real-time-factor", "5")
+    env = {**ros_env, "FWUAV_TEST_RELEASE": str(out / "logs" / "sim.log")}
+    late = Path(__file__).resolve().parent / "helpers" / "late_controller.py"
+    run = demo(out, env, "--controller", f"{late}:LateFromPeriod3", "--periods", "4", "--real-time-factor", "5")
     assert run.returncode == 1, run.stdout + run.stderr
     summary = _strict((out / "summary.json").read_text())
     assert summary["outcome"] == "not stabilised" and summary["periods_flown_without_their_command"] == [3]
-    assert any("period 3: its command arrived after the period began" in r for r in summary["outcome_reasons"])
+    assert "period 3: its command arrived after the period began (flown with Delta = 0)" in summary["outcome_reasons"]
     assert "period 3: no command at its start (free-running)" in (out / "logs" / "sim.log").read_text()
+    assert "fwuav demo: NOT STABILISED (1 reason, in the outcome line above and in summary.json)" in run.stderr
 
 
 def test_the_default_demo_flies_the_real_time_mpc_as_in_process(tmp_path, ros_env):
@@ -270,21 +273,3 @@ def test_the_mpc_settings_with_another_controller_are_refused(tmp_path, ros_env)
     assert run.returncode == 2, run.stdout + run.stderr
     assert "--max-iterations, --seed: the two-period MPC's settings, for --controller mpc only" in run.stderr
     assert not out.exists()
-
-
-def test_the_learned_controller_free_running_at_10x_flies_every_period_with_its_command(tmp_path, ros_env):
-    """./fwuav demo --controller learned --real-time-factor 10 (the shipped policy, 8.5 ms of wall time
-    per period): every period flies its own command (each re-flown offline from the bag), the demo
-    exits 0, and the boundary errors are those of the same policy flown in-process in lock-step."""
-    from fwuav_mpc.control.controller import ControlSetup
-    from fwuav_mpc.control.learned import LearnedController
-    from fwuav_mpc.control.loop import fly
-
-    out = tmp_path / "run"
-    run = demo(out, ros_env, "--controller", "learned", "--periods", "4", "--real-time-factor", "10")
-    assert run.returncode == 0, run.stdout + run.stderr
-    summary = _strict((out / "summary.json").read_text())
-    assert summary["controller"] == "learned" and summary["periods_flown_without_their_command"] == []
-    flown = [b["error_controlled"] for b in summary["boundaries"]]
-    np.testing.assert_allclose(flown, fly(LearnedController(ControlSetup()), 4).errors, rtol=0, atol=1e-9)
-    assert summary["solves"][0]["message"].startswith("learned policy")

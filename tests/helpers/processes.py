@@ -65,12 +65,15 @@ class Proc:
             self.popen.wait()
 
 
-def start_in_own_group(argv: list[str], log: Path, env: dict | None = None) -> subprocess.Popen:
+def start_in_own_group(argv: list[str], log: Path, env: dict | None = None,
+                       sigint_ignored: bool = False) -> subprocess.Popen:
     """``argv`` in its own process group (``os.killpg(proc.pid, SIGINT)`` is then a terminal's Ctrl-C),
     stdout and stderr to ``log``, SIGINT at its default as under a terminal (a test run started in the
-    background, e.g. ``./fwuav test &``, would otherwise pass SIG_IGN on to it)."""
+    background, e.g. ``./fwuav test &``, would otherwise pass SIG_IGN on to it); with ``sigint_ignored``
+    SIGINT ignored, as a non-interactive shell starts a background job (``./fwuav demo &`` in a script)."""
+    disposition = signal.SIG_IGN if sigint_ignored else signal.SIG_DFL
     return subprocess.Popen(argv, stdout=open(log, "w"), stderr=subprocess.STDOUT, start_new_session=True, env=env,
-                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, disposition))
 
 
 def stop_group(proc: subprocess.Popen) -> None:

@@ -100,7 +100,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
         procs.append(sim)
         shown, progress = 0, None
         tty = sys.stdout.isatty()
-        while sim.running():
+        while sim.running() and not any(ended(p) for p in (rec, mpc)):
             lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
             for ln in lines[shown:]:
                 print(("\r" if tty else "") + f"  {ln}", flush=True)
@@ -111,13 +111,36 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
                 print(now, end="\r" if tty else "\n", flush=True)
                 progress = now
             time.sleep(0.25)
+        ended_early = [p for p in (rec, mpc) if ended(p)]  # before stop_all stops them as it should
+        if ended_early and sim.running():
+            why = [f"{p.name} exited with {p.popen.returncode}" for p in ended_early]
+            stopped = [p for p in ended_early if p.stopped_by()]
+            raise NodesEnded("; ".join(why), [p.name for p in stopped], ended_early[0].text(),
+                             stopped[0].stopped_by() if stopped else "")
         sim_rc = sim.popen.wait()
+        if sim.stopped_by():  # a signal to the simulator alone, not to this process: not a failed flight
+            raise NodesEnded(f"sim_node was stopped by {sim.stopped_by()}", ["sim_node"], "", sim.stopped_by())
     finally:
         stop_all(procs)
     mpc_lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
     for ln in mpc_lines[shown:]:
         print(f"  {ln}")
     return {"sim_rc": sim_rc, "sim_log": (logs / "sim.log").read_text()}
+
+
+def ended(node: NodeProcess) -> bool:
+    """The node exited by itself before the simulator: failed, or stopped by a signal from outside (the
+    controller node exits 0 by itself once it has answered every period, which is no failure)."""
+    return not node.running() and (node.popen.returncode != 0 or node.stopped_by() is not None)
+
+
+class NodesEnded(RuntimeError):
+    """A node of the closed loop ended before the flight did: ``interrupted`` names the nodes a signal
+    stopped (from outside the demo), ``log`` is the log of the first one that ended."""
+
+    def __init__(self, message: str, interrupted: list[str], log: str, signal_name: str = "") -> None:
+        super().__init__(message)
+        self.interrupted, self.log, self.signal_name = interrupted, log, signal_name
 
 
 def commands_and_status(bag: Path) -> tuple[list, list]:
@@ -155,21 +178,35 @@ def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int
     """Stabilised, and the reasons if not: the error at the last boundary exceeds the initial one,
     a boundary was not reached, a period got no command, flew without it (``late``) or fell back
     to Delta = 0, or the simulator failed."""
-    why = [f"period {p}: its command arrived after the period began (flown with Delta = 0)" for p in late]
+    why = [f"{periods_text(late)}: {'its command' if len(late) == 1 else 'their commands'} arrived after the "
+           f"period began (flown with Delta = 0)"] if late else []
     e0, eN = boundaries[0]["error_controlled"], boundaries[-1]["error_controlled"]
     if e0 is None or eN is None:
         why.append(f"period boundary {periods} not reached" if eN is None else "no initial state")
     elif eN > e0:
         why.append(f"error at the last boundary {eN:.4f} exceeds the initial {e0:.4f}")
     answered = {c.period_index: c for c in cmds}
-    for p in range(periods):
-        if p not in answered:
-            why.append(f"period {p}: no command")
-        elif not np.any(np.asarray(answered[p].delta)):
-            why.append(f"period {p}: fell back to Delta = 0")
+    missing = [p for p in range(periods) if p not in answered]
+    zero = [p for p in range(periods) if p in answered and not np.any(np.asarray(answered[p].delta))]
+    if missing:
+        why.append(f"{periods_text(missing)}: no command")
+    if zero:
+        why.append(f"{periods_text(zero)}: fell back to Delta = 0")
     if sim_rc != 0:
         why.append(f"simulator exited with {sim_rc}")
     return not why, why
+
+
+def periods_text(periods: list[int]) -> str:
+    """Periods as a reader counts them: "period 3", "periods 3-148", "periods 0, 2, 5-7"."""
+    runs: list[list[int]] = []
+    for p in sorted(periods):
+        if runs and p == runs[-1][1] + 1:
+            runs[-1][1] = p
+        else:
+            runs.append([p, p])
+    parts = [f"{a}" if a == b else f"{a}-{b}" for a, b in runs]
+    return ("period " if len(periods) == 1 else "periods ") + ", ".join(parts)
 
 
 class Flight(NamedTuple):
@@ -276,13 +313,22 @@ def main(args) -> int:
         print(f"fwuav demo: --controller {exc}", file=sys.stderr)
         return 2
     out.mkdir(parents=True, exist_ok=True)
+    phase = ["flying"]  # where an interrupt lands: flying, analysing (the nodes are stopped by then)
     try:
-        return _run(args, out, periods, controller, policy)
+        return _run(args, out, periods, controller, policy, phase)
     except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
-        return interrupted(out, periods)
+        return interrupted(out, periods, phase[0])
+    except NodesEnded as exc:
+        if exc.interrupted:  # a signal reached the nodes but not this process: say so, end as interrupted
+            print(f"fwuav demo: {exc}: the nodes were interrupted from outside the demo "
+                  f"({', '.join(exc.interrupted)})", file=sys.stderr)
+            interrupted(out, periods, "the nodes were interrupted")
+            return 143 if exc.signal_name == "SIGTERM" else 130
+        print(f"fwuav demo: {exc} before the flight ended:\n{exc.log}", file=sys.stderr)
+        return 1
 
 
-def _run(args, out: Path, periods: int, controller: str, policy: str | None = None) -> int:
+def _run(args, out: Path, periods: int, controller: str, policy: str | None = None, phase: list | None = None) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,
@@ -303,6 +349,8 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"))
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
+    if phase is not None:
+        phase[0] = "analysing"
     wall = time.perf_counter() - t0
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)
     if run["sim_rc"] != 0:
@@ -337,13 +385,15 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     print_summary(summary)
     print(f"bag: {out / 'bag'}\nfigures: {', '.join(str(f) for f in figs)}\nsummary: {out / 'summary.json'}")
     if not ok:
-        print(f"fwuav demo: NOT STABILISED: {'; '.join(why)}", file=sys.stderr)
+        print(f"fwuav demo: NOT STABILISED ({len(why)} reason{'' if len(why) == 1 else 's'}, in the outcome line "
+              f"above and in summary.json)", file=sys.stderr)
     return 0 if ok else 1
 
 
 #: What ./fwuav demo writes into its folder (``--force`` removes these and nothing else).
-DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", "summary.json", "uncontrolled.npz", "fig4_mpc.png", "fig4_mpc.svg",
-                "error.png", "error.svg", LAYOUT_FILE)
+DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", "summary.json", "uncontrolled.npz", "fig4.png", "fig4.svg",
+                "error.png", "error.svg", LAYOUT_FILE,
+                "fig4_mpc.png", "fig4_mpc.svg")  # the figure's name before 2026-12-22, in older demo folders
 
 
 def check_demo_folder(out: Path, force: bool) -> None:
@@ -368,17 +418,19 @@ def check_demo_folder(out: Path, force: bool) -> None:
     check_dir(out, "-o/--output", empty=not force)
 
 
-def interrupted(out: Path, periods: int) -> int:
-    """Ctrl-C/SIGTERM during the demo: say in one line what is kept, and mark the folder as an
-    interrupted demo (summary.json), so that a later ``-o`` on it says what it holds."""
+def interrupted(out: Path, periods: int, phase: str = "flying") -> int:
+    """Ctrl-C/SIGTERM during the demo (``phase``: flying, analysing, or the nodes were interrupted): say
+    in one line what is kept, and mark the folder as an interrupted demo (summary.json), so that a later
+    ``-o`` on it says what it holds."""
     logs = [out / "logs" / name for name in ("mpc.log", "controller.log")]  # the controller node's (fly_closed_loop)
     answered = sum(ln.startswith("period ") for log in logs if log.is_file() for ln in log.read_text().splitlines())
     bag = out / "bag"
     (out / "summary.json").write_text(json.dumps({
-        "periods": periods, "outcome": "interrupted", "periods_answered": answered,
+        "periods": periods, "outcome": "interrupted", "interrupted_while": phase, "periods_answered": answered,
         "bag": str(bag) if bag.is_dir() else None}, indent=1))
     kept = f"the bag {bag} (readable, the flight so far)" if bag.is_dir() else "no bag (the recorder had not started)"
-    print(f"\nfwuav demo: interrupted after {answered} of {periods} periods answered; kept {kept} and the logs; "
+    where = {"flying": "", "analysing": " (the flight was over; while analysing it: no figures)"}.get(phase, f" ({phase})")
+    print(f"\nfwuav demo: interrupted after {answered} of {periods} periods answered{where}; kept {kept} and the logs; "
           f"rerun with a new -o, or with -o {out} --force to replace it", file=sys.stderr, flush=True)
     return 130
 

@@ -61,7 +61,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
     err_c, err_u their weighted errors; X_ref (S, 18) the orbit; cmds the recorded commands;
     controller: its name in the titles and legends.
 
-    fig4_mpc: one row per error (position [mm], attitude [deg], velocity [m/s], angular velocity
+    fig4: one row per error (position [mm], attitude [deg], velocity [m/s], angular velocity
     [rad/s]), the controlled flight on the left and the uncontrolled one on the right (own scales:
     it departs by orders of magnitude), each component its own colour and line style with a
     legend; the last row holds the inputs Delta and the weighted error of both flights."""
@@ -103,7 +103,7 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
         a.set_xlabel("t [ms]")
     fig.suptitle(f"Fig. 4: {controller} from the paper's initial state; grey lines: period boundaries", y=0.995)
     fig.tight_layout()
-    paths = [out / "fig4_mpc.png", out / "fig4_mpc.svg"]
+    paths = [out / "fig4.png", out / "fig4.svg"]  # whichever controller flew: its name is in the titles
     for p in paths:
         fig.savefig(p, dpi=110)
     plt.close(fig)

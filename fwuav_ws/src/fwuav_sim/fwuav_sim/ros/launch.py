@@ -3,6 +3,7 @@ file per process, waiting for a line in a log. Used by ``./fwuav demo`` and ``./
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -54,6 +55,10 @@ def ros_argv(params: dict, params_file: str | None = None) -> list[str]:
     return argv
 
 
+#: What a node logs when a signal stopped it, before the signal's name (ros/runtime.run_node).
+STOPPED_BY = "stopped by "
+
+
 class NodeProcess:
     """One node (``python -m module --ros-args -p k:=v ...``), stdout+stderr into ``log``."""
 
@@ -82,6 +87,11 @@ class NodeProcess:
     def running(self) -> bool:
         return self.popen.poll() is None
 
+    def stopped_by(self) -> str | None:
+        """The signal that stopped the node ("SIGINT"), as its log says, or None."""
+        m = re.search(rf"\]: {STOPPED_BY}(SIG[A-Z]+)$", self.text(), re.M)
+        return m.group(1) if m else None
+
     def stop(self, timeout: float = 60.0) -> int:
         """SIGINT (the nodes finish cleanly on it), then wait; SIGKILL if it hangs."""
         if self.popen.poll() is None:
@@ -95,14 +105,37 @@ class NodeProcess:
             self._file.close()
 
 
+class HeldSignals:
+    """SIGINT and SIGTERM recorded, not acted on, inside the block; at its end the first one recorded is
+    acted on by the handler that was in place before (KeyboardInterrupt, the verb's SIGTERM path): a
+    second Ctrl-C cannot cut a clean-up short, and none is lost. Main thread only (signal handlers)."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __enter__(self) -> "HeldSignals":
+        self.got: list[int] = []
+        self.old = {sig: signal.signal(sig, self._record) for sig in self.SIGNALS}
+        return self
+
+    def _record(self, signum, frame) -> None:
+        self.got.append(signum)
+
+    def __exit__(self, *exc) -> None:
+        for sig, handler in self.old.items():
+            signal.signal(sig, handler)
+        if not self.got:
+            return
+        sig, handler = self.got[0], self.old[self.got[0]]
+        if callable(handler):
+            handler(sig, None)  # raises KeyboardInterrupt, for Python's handler and the verb's
+        elif handler == signal.SIG_DFL:
+            os.kill(os.getpid(), sig)
+
+
 def stop_all(procs: list[NodeProcess]) -> None:
-    """Stop ``procs`` in reverse order of start with SIGINT and SIGTERM held off meanwhile: a second
-    Ctrl-C (a terminal's goes to the whole group, ``timeout`` sends its own) must not cut the
-    clean-up short, leaving a node running or a bag unclosed. The handlers are restored after."""
-    held = {sig: signal.signal(sig, signal.SIG_IGN) for sig in (signal.SIGINT, signal.SIGTERM)}
-    try:
+    """Stop ``procs`` in reverse order of start with SIGINT and SIGTERM held meanwhile (HeldSignals):
+    a second Ctrl-C (a terminal's goes to the whole group, ``timeout`` sends its own) must not cut the
+    clean-up short, leaving a node running or a bag unclosed; one that came during it is raised after."""
+    with HeldSignals():
         for p in reversed(procs):
             p.stop()
-    finally:
-        for sig, handler in held.items():
-            signal.signal(sig, handler)

@@ -16,6 +16,8 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
 
+from fwuav_sim.ros.launch import STOPPED_BY
+
 
 class StopFlag:
     """Set by SIGINT or SIGTERM; nodes poll it in their loops and finish cleanly."""
@@ -344,5 +346,8 @@ def run_node(argv: list[str] | None, name: str, factory, errors: tuple = ()) -> 
     try:
         return node.run(stop)
     finally:
+        if stop.requested:  # said in the node's log: a launcher tells a node stopped from outside from a failure
+            node.get_logger().info(f"{STOPPED_BY}{stop.signal_name}")
         node.destroy_node()
         rclpy.try_shutdown()
+
