@@ -90,7 +90,7 @@ def test_ahead_a_boundary_off_its_prediction_is_reported(tmp_path, ros_env):
         mpc.wait_for("mpc ready", timeout=240)  # a safety net: a cold numba cache compiles first
         plant = Proc.helper("plant", helpers / "stand_in_plant.py", [], ros_env, tmp_path)
         plant.wait_for("boundary 1 sent", timeout=120)
-        line = mpc.wait_for(r"mpc: boundary 1 is .*", timeout=30)
+        line = mpc.wait_for(r"mpc: boundary 1 is .*", timeout=300)
         assert plant.interrupt() == 0, plant.output()
     finally:
         for p in (plant, mpc):

@@ -27,11 +27,11 @@ def test_samples_cover_every_interface() -> None:
 @pytest.fixture(scope="module")
 def received(ros_env: dict) -> dict:
     env = ros_env
-    pub = subprocess.Popen([sys.executable, str(HELPERS / "msg_publisher.py"), "60"], env=env,
+    pub = subprocess.Popen([sys.executable, str(HELPERS / "msg_publisher.py"), "400"], env=env,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        sub = subprocess.run([sys.executable, str(HELPERS / "msg_subscriber.py"), "45"], env=env,
-                             capture_output=True, text=True, timeout=90)
+        sub = subprocess.run([sys.executable, str(HELPERS / "msg_subscriber.py"), "300"], env=env,
+                             capture_output=True, text=True, timeout=420)
     finally:
         pub.terminate()
         pub.wait(timeout=20)

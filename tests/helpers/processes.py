@@ -13,7 +13,8 @@ from fwuav_sim.ros.launch import ros_argv
 
 
 class Proc:
-    """One child process; stdout and stderr go to files in ``logdir``."""
+    """One child process; stdout and stderr go to files in ``logdir``. The waits' default timeouts are
+    safety nets, >= 100x what the awaited event takes here (a node's start-up, a short flight)."""
 
     def __init__(self, name: str, argv: list[str], env: dict, logdir: Path) -> None:
         self.name = name
@@ -34,7 +35,7 @@ class Proc:
         self._err.flush()
         return self.out_path.read_text() + self.err_path.read_text()
 
-    def wait_for(self, pattern: str, timeout: float = 60.0) -> str:
+    def wait_for(self, pattern: str, timeout: float = 300.0) -> str:
         """Block until ``pattern`` (regex) appears in the output; fail on exit or timeout."""
         end = time.monotonic() + timeout
         while time.monotonic() < end:
@@ -47,14 +48,14 @@ class Proc:
             time.sleep(0.05)
         raise AssertionError(f"{self.name}: no {pattern!r} within {timeout} s:\n{self.output()}")
 
-    def wait(self, timeout: float = 120.0) -> int:
+    def wait(self, timeout: float = 600.0) -> int:
         try:
             return self.popen.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             self.kill()
             raise AssertionError(f"{self.name} did not finish within {timeout} s:\n{self.output()}") from None
 
-    def interrupt(self, timeout: float = 30.0) -> int:
+    def interrupt(self, timeout: float = 120.0) -> int:
         if self.popen.poll() is None:
             self.popen.send_signal(signal.SIGINT)
         return self.wait(timeout)

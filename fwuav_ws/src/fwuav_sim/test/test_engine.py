@@ -120,3 +120,26 @@ def test_deferred_sigint_leaves_an_ignored_sigint_alone():
         assert not sigint.hit
     finally:
         signal.signal(signal.SIGINT, old)
+
+
+def test_only_a_window_of_items_is_submitted_at_a_time(engine, monkeypatch):
+    """map_unordered submits IN_FLIGHT_PER_WORKER items per worker (at least IN_FLIGHT_MIN), the next as
+    each finishes: 200 items never have more than that window on the scheduler, and every one is done."""
+    from fwuav_sim import engine as engine_module
+
+    submitted, yielded, worst = [0], [0], [0]
+    real = engine.client.submit
+
+    def counting(*args, **kwargs):
+        submitted[0] += 1
+        worst[0] = max(worst[0], submitted[0] - yielded[0])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(engine.client, "submit", counting)
+    done = []
+    for d in engine.map_unordered(abs, list(range(-200, 0))):
+        done.append(d.result)
+        yielded[0] += 1
+    window = max(engine_module.IN_FLIGHT_MIN, engine_module.IN_FLIGHT_PER_WORKER * engine.n_workers)
+    assert sorted(done) == list(range(1, 201)) and submitted[0] == 200
+    assert worst[0] == window + 1 < 200  # + 1: the finished item being handed to this loop, counted here
