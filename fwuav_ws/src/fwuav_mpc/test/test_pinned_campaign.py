@@ -327,7 +327,7 @@ def test_a_campaign_whose_runs_fail_says_so_and_exits_1(tmp_path, capsys, monkey
     monkeypatch.setattr(C, "fly_run", lambda item: real(item) if item[1] == 0 else 1 / 0)
     assert C.run_campaign(cfg, 2, out, _Engine(), "RESUME") == 1
     err = capsys.readouterr().err
-    assert "fwuav campaign: 1 runs failed (kept out of the table), e.g. run 1: ZeroDivisionError" in err
+    assert "fwuav campaign: 1 runs failed outside the controller (kept out of the table), e.g. run 1: ZeroDivisionError" in err
     assert "Rerun to retry them:\n  RESUME" in err
     assert C.read_table(out).num_rows == 1
     monkeypatch.setattr(C, "fly_run", lambda item: 1 / 0)
