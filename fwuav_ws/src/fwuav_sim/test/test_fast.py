@@ -227,3 +227,35 @@ def test_delta_rates_choice_reaches_the_kernel(hover_abdomen, paper_model, rng):
     assert np.abs(a.Omega[0, -1] - b.Omega[0, -1]).max() > 1e-3 * np.abs(a.Omega[0]).max()
     ref = simulate(paper_model, kin, hover_abdomen.state0, 1, 100, delta=d_without, backend="numpy")
     assert max(_scaled_error(b, ref).values()) <= REL
+
+
+ORDER_SCRIPT = """
+import sys, hashlib
+import numpy as np
+from fwuav_sim.model.kinematics import DeltaSchedule
+from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.state import BodyState
+from fwuav_sim.scenario import load_scenario
+sc = load_scenario("paper_initial"); s = sc.state0; T = float(sc.kinematics.T)
+if sys.argv[1] == "batch-first":  # the threaded kernel runs before any single flight in this process
+    simulate(sc.model, sc.kinematics, BodyState(*(np.repeat(a, 8, 0) for a in s)), 0.1, 100)
+rng, digest = np.random.default_rng(0), hashlib.sha256()
+for p in range(12):
+    knots = np.zeros((1, 6, 11)); knots[0, :, 1:-1] = 0.1 * rng.standard_normal((6, 9))
+    tr = simulate(sc.model, sc.kinematics, s, 1, 100, delta=DeltaSchedule(knots, p * T, T / 10), t0_s=p * T)
+    digest.update(tr.x.tobytes() + tr.R.tobytes() + tr.x_dot.tobytes() + tr.Omega.tobytes())
+print(digest.hexdigest())
+"""
+
+
+def test_a_flight_is_the_same_bits_whatever_the_process_flew_before():
+    """numba links a cached kernel's callees by name and the serial and parallel variants' callees differ
+    (fastmath), so the variant loaded first used to supply them to the other: these 12 commanded periods
+    flown in a fresh process and in one that flew a batch first differed in the last bits in 4 of 12
+    (fast.py _load_in_order fixes the order). Each process here is new, as a campaign's worker or a node is."""
+    import subprocess
+    import sys
+
+    runs = {how: subprocess.run([sys.executable, "-c", ORDER_SCRIPT, how], capture_output=True, text=True,
+                                timeout=600, check=True).stdout for how in ("single-only", "batch-first")}
+    assert runs["single-only"] == runs["batch-first"] and len(runs["single-only"]) == 65, runs

@@ -28,7 +28,7 @@ from dataclasses import fields
 from pathlib import Path
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, typeof
 from numba.extending import overload
 
 from . import formulas
@@ -731,6 +731,9 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
     A, bw, c = (np.ascontiguousarray(a, dtype=float) for a in (tab_.a, tab_.b, tab_.c))
     chunk = max(1, min(n_steps, TABLE_ROWS // (U * s)))
     table = np.empty((U * chunk * s, N_JOINT))
+    args = (body, r, cw, paper, aero, A, bw, envelope.max_speed, envelope.max_rate, out["x"], out["R"],
+            out["x_dot"], out["Omega"], n_valid)
+    _load_in_order(kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, args)
     done = 0
     while done < n_steps:
         n = min(chunk, n_steps - done)
@@ -739,9 +742,28 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
             break
         joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, done, n, c, table, sixth_m, rates)
         step = rollout_parallel if alive > 1 else rollout_serial
-        step(group, table, done, n, h, body, r, cw, paper, aero, A, bw, envelope.max_speed,
-             envelope.max_rate, out["x"], out["R"], out["x_dot"], out["Omega"], n_valid)
+        step(group, table, done, n, h, *args)
         done += n
+
+
+_LOADED: set = set()  #: the argument types whose kernels this process has loaded (_load_in_order)
+
+
+def _load_in_order(kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, args) -> None:
+    """Load the four kernels for these argument types in one fixed order (parallel, then serial), by
+    calling each for zero steps, before the first real call. numba links a cached kernel's callees by
+    name, the serial and parallel variants have callees of the same names whose machine code differs
+    (fastmath compiles them in their callers' contexts), and the variant loaded first in a process
+    supplies them to the other: measured, the same period flown from the same state with the same
+    command gave other last bits (~1e-15) in a process that had flown a batch before. With the order
+    fixed, every process runs the same code."""
+    key = tuple(typeof(a) for a in (kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, *args))
+    if key in _LOADED:
+        return
+    for table_kernel, step in ((joint_table_parallel, rollout_parallel), (joint_table_serial, rollout_serial)):
+        table_kernel(kp, knots, d_t0, d_dt, t0_g, h_g, 0, 0, c, table, sixth_m, rates)
+        step(group, table, 0, 0, h, *args)
+    _LOADED.add(key)
 
 
 def _drop_stale_cache() -> None:
