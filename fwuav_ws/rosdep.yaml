@@ -6,8 +6,9 @@
 #   echo "yaml file://$PWD/fwuav_ws/rosdep.yaml" | sudo tee /etc/ros/rosdep/sources.list.d/50-fwuav.list
 #   rosdep update
 # (or skip them: rosdep install ... --skip-keys "python3-mcap-pip python3-mcap-ros2-support-pip
-#  python3-rosbags-pip python3-distributed-pip python3-pyarrow-pip", then pip install mcap
-#  mcap-ros2-support rosbags distributed pyarrow).
+#  python3-rosbags-pip python3-distributed-pip python3-pyarrow-pip python3-gymnasium-pip
+#  python3-threadpoolctl-pip", then pip install mcap mcap-ros2-support rosbags distributed pyarrow
+#  gymnasium threadpoolctl).
 python3-mcap-pip:
   debian:
     pip:

@@ -120,3 +120,30 @@ def test_the_pip_only_keys_are_defined_and_pinned():
         for os_name in ("ubuntu", "debian"):
             (pkg,) = defined[key][os_name]["pip"]["packages"]
             assert pkg.lower() in pins, f"{key}: {pkg} is not pinned in requirements.txt"
+
+
+def test_the_docs_list_every_key_message_and_executable():
+    """docs/ros2.md's recipe skips every -pip key of rosdep.yaml and names every key the package.xml
+    files use, every interface of fwuav_msgs and every executable; rosdep.yaml's own recipe skips every
+    key it defines (the lists went stale once: 3 of 7 keys, 5 of 7 messages)."""
+    import re
+    import yaml
+
+    root = SRC.parent.parent
+    ros2 = (root / "docs" / "ros2.md").read_text()
+    defined = sorted(yaml.safe_load((SRC.parent / "rosdep.yaml").read_text()))
+    skipped = re.search(r'--skip-keys "([^"]+)"', ros2).group(1).split()
+    assert sorted(skipped) == defined
+    rosdep_comment = " ".join(line.lstrip("# ") for line in (SRC.parent / "rosdep.yaml").read_text().splitlines()
+                              if line.startswith("#"))
+    assert all(key in rosdep_comment for key in defined), rosdep_comment
+    used = set().union(*(_depends(p, t) for p in ("fwuav_sim", "fwuav_mpc") for t in ("exec_depend", "test_depend")))
+    python_keys = sorted(k for k in used if k.startswith("python3-"))
+    assert [k for k in python_keys if f"`{k}`" not in ros2] == []
+    messages = sorted(p.stem for p in (SRC / "fwuav_msgs" / "msg").glob("*.msg"))
+    assert [m for m in messages if f"`{m}`" not in ros2] == []
+    scripts = []
+    for package in ("fwuav_sim", "fwuav_mpc"):
+        setup = (SRC / package / "setup.py").read_text()
+        scripts += re.findall(r'"(\w+_node)\s*=', setup)
+    assert scripts and [s for s in scripts if s not in ros2] == [], scripts

@@ -442,11 +442,11 @@ def print_summary(s: dict) -> None:
         c = f"{b['error_controlled']:.4f}" if b["error_controlled"] is not None else "-"
         u = f"{b['error_uncontrolled']:.4f}" if b["error_uncontrolled"] is not None else "diverged"
         print(f"{b['period']:>6} {b['t_s'] * 1e3:>8.1f} {c:>11} {u:>13}")
-    print(f"\n{'period':>6} {'solve [s]':>10} {'solve/T':>8} {'iterations':>11} {'J(Delta=0)':>11} {'J':>9}  status")
+    print(f"\n{'period':>6} {'solve [s]':>10} {'solve/T':>8} {'iterations':>11} {'J(Delta=0)':>11} {'J':>10}  status")
     num = lambda x, f: format(x, f) if x is not None else "-"  # noqa: E731
     for v in s["solves"]:
         print(f"{v['period']:>6} {v['solve_time_s']:>10.2f} {v['solve_time_over_T']:>8.1f} {v['iterations']:>11d} "
-              f"{num(v['cost_at_zero'], '>11.4f')} {num(v['cost'], '>9.4f')}  "
+              f"{num(v['cost_at_zero'], '>11.4g')} {num(v['cost'], '>10.4g')}  "
               f"{'ok' if v['success'] else 'fallback'}: {v['message']}")
     if s["solve_time_median_s"] is not None:
         print(f"solve time median {s['solve_time_median_s']:.2f} s ({s['solve_time_median_over_T']:.1f} T), "

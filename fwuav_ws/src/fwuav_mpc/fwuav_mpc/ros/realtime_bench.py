@@ -46,7 +46,7 @@ def realtime_section(args) -> dict:
     factors = sorted(float(f) for f in getattr(args, "rt_factors", RT_FACTORS))
     controller = str(getattr(args, "rt_controller", "rt-mpc"))
     print(f"\nFree-running closed loop over DDS, {periods} periods from the paper's initial state (controller "
-          f"{controller}, one period ahead, sim_node lockstep:=false wait_first_command:=true)")
+          f"{controller}, {demo.FREE_RUNNING_LEAD} periods ahead, sim_node lockstep:=false wait_first_command:=true)")
     rows, loads = [], [_load()]
     with tempfile.TemporaryDirectory(prefix="fwuav-rt-") as tmp:
         for rtf in factors:

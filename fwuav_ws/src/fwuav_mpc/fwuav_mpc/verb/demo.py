@@ -7,8 +7,9 @@ from fwuav_sim.verb import ranged
 
 NAME = "demo"
 HELP = "the paper's closed loop: sim + MPC (or --controller) + recorder, figures and a summary"
-DESCRIPTION = ("Flies the paper's initial state with MPC (in lock-step, or with --real-time-factor against a "
-               "free-running simulator, the MPC one period ahead) and without control; writes the bag, the Fig. 4 "
+DESCRIPTION = ("Flies the paper's initial state with the real-time MPC or --controller (in lock-step, or with "
+               "--real-time-factor against a free-running simulator, the controller two periods ahead) and without "
+               "control; writes the bag, the Fig. 4 "
                "figures and summary.json into runs/<timestamp>/. Exits 1 if the flight was not stabilised (last "
                "boundary error above the initial one, a period without its command or flown without it, or a "
                "period fell back to Delta = 0).")
@@ -73,7 +74,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="seed of the MPC's perturbed starts (default: the node's, 0)")
     parser.add_argument("--real-time-factor", type=ranged(float, 0.0, 10.0), default=0.0,
                         help="0 (default): lock-step; R in (0, 10]: the simulator runs free at R x real time after the "
-                             "first period's command and the MPC solves one period ahead (docs/model.md §8.3); the "
+                             "first period's command and the controller answers two periods ahead (docs/model.md §8.3); the "
                              "summary names every period whose command came too late")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
