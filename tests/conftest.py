@@ -41,8 +41,18 @@ def domain_range(environ=os.environ) -> range:
 
 
 def run_domain_id(pid: int | None = None, environ=os.environ) -> int:
+    """This test process's ROS_DOMAIN_ID: range[pid % len(range)]; under pytest-xdist (PYTEST_XDIST_WORKER
+    gwK of N) the run's slot of N consecutive domains, chosen from the run's shared id, and the worker's
+    place in it, so that two workers of one run never share a domain."""
     r = domain_range(environ)
-    return r[(os.getpid() if pid is None else pid) % len(r)]
+    worker = environ.get("PYTEST_XDIST_WORKER", "")
+    if not worker:
+        return r[(os.getpid() if pid is None else pid) % len(r)]
+    n, k = int(environ.get("PYTEST_XDIST_WORKER_COUNT", "1")), int(worker.removeprefix("gw"))
+    if n > len(r):
+        raise pytest.UsageError(f"{n} pytest-xdist workers need as many ROS domains; FWUAV_TEST_DOMAIN_COUNT is {len(r)}")
+    slot = int(environ.get("PYTEST_XDIST_TESTRUNUID", "0") or "0", 16) % (len(r) // n)
+    return r[slot * n + k]
 
 
 def pytest_configure(config) -> None:

@@ -100,7 +100,7 @@ class ReplayNode(Node):
             if self._subscribers() < self.wait_subscribers:
                 self.get_logger().warning(f"only {self._subscribers()} of {self.wait_subscribers} subscribers on "
                                           f"every replayed topic after {self.startup_timeout_s:g} s: starting anyway")
-            self._spin_for(0.2, stop=stop)  # let the reliable writers finish matching
+            self._spin_for(node_runtime.MATCH_GRACE_S, stop=stop)  # the subscribers match this writer too
         n = 0
         for _ in range(self.loops):
             n += self._play_once(stop)

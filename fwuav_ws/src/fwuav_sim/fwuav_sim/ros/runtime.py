@@ -34,6 +34,12 @@ class StopFlag:
         _STOP_SIGNALS.append(signum)
 
 
+#: How long a publisher that has counted its subscribers keeps serving before its first message [s]. The
+#: count is the writer's side of DDS discovery; the subscriber matches the writer a little later, and a
+#: volatile reader drops what arrives before (a recorder started after a replay lost the first 214 of
+#: 301 samples of three topics with a 0.2 s grace, under pytest-xdist's load). ~100x the usual lag.
+MATCH_GRACE_S = 1.0
+
 _STOP_SIGNALS: list[int] = []  #: every SIGINT/SIGTERM a StopFlag of this process received
 
 

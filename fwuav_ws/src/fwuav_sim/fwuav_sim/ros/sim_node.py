@@ -137,7 +137,7 @@ class SimNode(Node):
             topics = f"{self.pub['body_state'].topic_name} or {self.pub['boundary_state'].topic_name}"
             self.get_logger().warning(f"only {self.state_subscribers()} of {self.wait_subscribers} subscribers on "
                                       f"{topics} after {self.startup_timeout_s:g} s: starting anyway")
-        self._spin_for(0.2, stop=stop)  # let the reliable writers finish matching
+        self._spin_for(node_runtime.MATCH_GRACE_S, stop=stop)  # the subscribers match this writer too
 
     def wait_for_controller(self, stop) -> bool:
         """Lock-step start-up: wait for a command publisher; False if the run must stop."""
