@@ -108,7 +108,7 @@ class ReplayNode(Node):
             self.get_logger().warning(f"{self.reader.path}: the file ends inside a record (a recording cut short); "
                                       "replayed everything before it")
         self.get_logger().info(f"replayed {n} messages on {len(self.selected)} topics")
-        self._spin_for(0.5, stop=stop)  # let reliable subscribers receive the tail
+        node_runtime.drain(self, self.pubs.values(), 5.0 if stop.requested else node_runtime.DRAIN_TIMEOUT_S)
         return 0
 
 

@@ -335,6 +335,30 @@ def spin_for(executor, seconds: float, done=None, stop: StopFlag | None = None) 
         executor.spin_once(timeout_sec=min(left, 0.05))
 
 
+#: The longest wait at exit for the subscribers to acknowledge every reliable sample [s] (drain): a safety
+#: net; a recorder on this host acknowledges a few thousand samples in well under a second.
+DRAIN_TIMEOUT_S = 60.0
+
+
+def drain(node: Node, publishers, timeout_s: float = DRAIN_TIMEOUT_S) -> list[str]:
+    """Wait until every reliable publisher's samples are acknowledged by its subscribers (DDS, no spinning
+    needed), up to ``timeout_s`` in all; the topics still unacknowledged then, said in one warning. Before
+    exiting a node that published what a recorder must keep: a fixed linger of 0.5 s lost the last 158 of
+    301 samples of one topic of a replay to a recorder on a busy machine."""
+    import time
+
+    from rclpy.duration import Duration
+
+    end, late = time.monotonic() + timeout_s, []
+    for pub in publishers:
+        left = max(0.0, end - time.monotonic())
+        if not pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))):
+            late.append(pub.topic_name)
+    if late:
+        node.get_logger().warning(f"not every sample was acknowledged within {timeout_s:g} s on {', '.join(late)}")
+    return late
+
+
 def run_node(argv: list[str] | None, name: str, factory, errors: tuple = ()) -> int:
     """The main() of a node with ``run(stop) -> int``: start rclpy, build the node (invalid
     parameters -> exit 2 with the message), run it, always shut down."""

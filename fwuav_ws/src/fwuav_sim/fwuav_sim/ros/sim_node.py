@@ -232,9 +232,11 @@ class SimNode(Node):
             return 3
         return 0
 
-    def _linger(self, stop, seconds: float = 0.5) -> None:
-        """Keep serving briefly so reliable subscribers receive the last samples."""
-        self._spin_for(seconds, stop=stop)
+    def _linger(self, stop) -> None:
+        """Before exiting: every sample acknowledged by the subscribers (node_runtime.drain; a few seconds at
+        most after a stop request), then a last short spin for the latched topics' late joiners."""
+        node_runtime.drain(self, self.pub.values(), 5.0 if stop.requested else node_runtime.DRAIN_TIMEOUT_S)
+        self._spin_for(0.2, stop=stop)
 
 
 def main(argv: list[str] | None = None) -> int:
