@@ -242,6 +242,7 @@ class ControllerNode(Node):
                     answers.append(self.answer(job.period, job.t0_s, job.state))
             self.publish(answers)
             if self.schedule.done():  # -p periods:=N: the last command was flown (boundary N arrived)
+                node_runtime.drain(self, self.pub.values())  # a recorder keeps the last command and status too
                 print(f"{self.label}: done: answered periods 0-{self.schedule.periods - 1}, and boundary "
                       f"{self.schedule.periods} arrived", flush=True)
                 return 0
