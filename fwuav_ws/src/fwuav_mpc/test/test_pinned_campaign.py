@@ -337,3 +337,129 @@ def test_a_campaign_whose_runs_fail_says_so_and_exits_1(tmp_path, capsys, monkey
     err = capsys.readouterr().err
     assert "fwuav campaign: all 2 runs failed, the table is empty; the first: run 0: ZeroDivisionError" in err
     assert not (out2 / "summary.json").exists()
+
+
+# -- what campaign.json, runs.parquet and timing.json record (mutation campaign, second pass) ------------------
+
+def test_the_solver_settings_are_recorded_as_sorted_json_text():
+    """campaign.json records the text itself and a resume compares it: a campaign written with these
+    exact strings (keys sorted, the documented defaults) must be the same setting again."""
+    assert C.solver_settings("rt-mpc", 40) == ('{"bound_rad": 0.2, "directions": 12, "fd_step_rad": 0.001, "iterations": 3, '
+                                              '"jacobian": "orbit", "lam": 0.03, "rtol": 0.01}')
+    assert C.solver_settings("mpc", 7) == (
+        '{"damping0": 0.0001, "extra_starts": 2, "fd_step_rad": 0.0001, "jacobian_starts": "periods", '
+        '"max_iterations": 7, "max_jacobians": 2, "norm_smoothing": 0.001, "refresh_below": 0.02, "rtol": 1e-06, '
+        '"seed": 0, "start_spread_rad": 0.003, "step_method": "cholesky", "time_budget_s": 1000000000.0}')
+
+
+def test_a_controller_file_named_relative_to_the_working_folder_is_recorded_absolute(monkeypatch):
+    example = Path(__file__).resolve().parents[4] / "examples" / "poincare_feedback.py"
+    monkeypatch.chdir(example.parent)
+    spec, sha = C.controller_spec("poincare_feedback.py:PoincareFeedback")
+    assert spec == f"{example}:PoincareFeedback" and sha == hashlib.sha256(example.read_bytes()).hexdigest()
+
+
+def test_each_worker_builds_the_controller_the_config_records(tmp_path):
+    from dataclasses import replace
+
+    from fwuav_mpc.control.learned import SHIPPED_POLICY, load_policy, save_policy
+    from fwuav_mpc.control.realtime import RealTimeOptions
+    from fwuav_mpc.control.solver import SolverOptions
+
+    cfg = C.make_config("small", controller="mpc", mpc_iterations=3, weighting="paper")
+    ctrl = C._controller(cfg)[1]
+    assert ctrl.solver.options == SolverOptions(max_iterations=3, time_budget_s=1e9) and ctrl.problem.weighting == "paper"
+    assert C._controller(C.make_config("small"))[1].options == RealTimeOptions()
+    shipped = load_policy(SHIPPED_POLICY)  # another policy: the shipped one with its last bias moved
+    other = replace(shipped, biases=shipped.biases[:-1] + (shipped.biases[-1] + 0.01,))
+    save_policy(other, tmp_path / "other.npz")
+    cfg = C.make_config("small", controller="learned", policy=str(tmp_path / "other.npz"))
+    flown = C._controller(cfg)[1].policy
+    assert np.array_equal(flown.biases[-1], other.biases[-1]) and not np.array_equal(flown.biases[-1], shipped.biases[-1])
+    C.check_controller(cfg)  # the dry run before the workers start takes the same policy
+    C.check_controller(C.make_config("small", controller="learned"))
+
+
+def test_a_row_reads_back_from_runs_parquet_under_its_documented_columns(tmp_path):
+    cfg = C.make_config("small", controller="open-loop", periods=1)
+    out = tmp_path / "camp"
+    C.prepare_dir(out, cfg, 1)
+    row = _row(0, [0.5, 0.25], "stabilised")
+    row.update({"periods_flown": 1, "solver_iterations": 7, "solver_unsuccessful": 2, "status": "x"})
+    C.write_part(out, cfg, row)
+    C.consolidate(out, cfg)
+    table = C.read_table(out)
+    assert table.column_names == (["run_id", "seed", "scale_index", "scale"] + C.PERTURBATION_COLUMNS +
+                                  ["error", "initial_error", "final_error", "outcome", "periods_flown", "status",
+                                   "solve_time_median_s", "solve_time_max_s", "solver_iterations",
+                                   "solver_unsuccessful", "delta_min_rad", "delta_max_rad"])
+    assert table.to_pylist() == [row]
+
+
+def test_the_load_average_is_recorded_or_null(monkeypatch):
+    import fwuav_sim.benchmark
+
+    monkeypatch.setattr(fwuav_sim.benchmark, "load_average", lambda: "0.5 0.25 1.00")
+    assert C._loadavg() == [0.5, 0.25, 1.0]
+    monkeypatch.setattr(fwuav_sim.benchmark, "load_average", lambda: None)  # a system without /proc/loadavg
+    assert C._loadavg() is None
+
+
+def test_the_table_and_summary_name_their_campaign_and_timing_json_has_its_keys(tmp_path, monkeypatch):
+    import fwuav_sim.benchmark
+
+    monkeypatch.setattr(fwuav_sim.benchmark, "load_average", lambda: "1.5 1.25 1.00")
+    cfg = C.make_config("small", controller="open-loop", periods=1, seed=7, tolerance=1.0)
+    out = tmp_path / "camp"
+    C.prepare_dir(out, cfg, 2)
+    assert C.run_campaign(cfg, 2, out, _Engine(), "RESUME") == 0
+    assert json.loads(C.read_table(out).schema.metadata[b"fwuav.campaign"]) == cfg.to_json()
+    assert json.loads((out / "summary.json").read_text())["campaign"] == cfg.to_json()
+    timing = json.loads((out / "timing.json").read_text())
+    assert set(timing) == {"wall_s", "runs_flown", "runs_per_min", "workers", "engine", "controller", "periods",
+                           "loadavg_start", "loadavg_end", "cpu_count", "worker_rss_mb"}
+    assert timing["loadavg_start"] == timing["loadavg_end"] == [1.5, 1.25, 1.0]
+    assert (timing["engine"], timing["runs_flown"], timing["workers"]) == ("in this process", 2, 1)
+
+
+def test_runs_lost_to_the_controller_are_counted_and_the_first_one_named(tmp_path, capsys, monkeypatch):
+    cfg = C.make_config("small", controller="open-loop", periods=1)
+    out = tmp_path / "camp"
+    C.prepare_dir(out, cfg, 3)
+
+    def fly(item):
+        run_id = item[1]
+        if run_id == 1:
+            return _row(1, [0.5, 0.01], "stabilised")
+        row = _row(run_id, [0.5, math.nan], "controller_error")
+        row.update(periods_flown=0, status=f"period 0: the controller raised RuntimeError: boom {run_id}")
+        return row
+
+    monkeypatch.setattr(C, "fly_run", fly)
+    assert C.run_campaign(cfg, 3, out, _Engine(), "RESUME") == 0
+    assert C.controller_errors(out) == [(0, "period 0: the controller raised RuntimeError: boom 0"),
+                                        (2, "period 0: the controller raised RuntimeError: boom 2")]
+    assert ("fwuav campaign: 2 of the 3 runs were lost to the controller raising (outcome controller_error, in the "
+            "table and in every fraction), e.g. run 0: period 0: the controller raised RuntimeError: boom 0\n"
+            in capsys.readouterr().out)
+    assert json.loads((out / "summary.json").read_text())["controller_errors"] == 2
+
+
+class _Interrupted(_Engine):
+    """Flies the first item, then the user presses Ctrl-C."""
+
+    def map_unordered(self, fn, items, key_prefix="item"):
+        for done in super().map_unordered(fn, items[:1], key_prefix):
+            yield done
+        raise KeyboardInterrupt
+
+
+def test_an_interrupted_campaign_keeps_what_it_flew_and_says_how_to_resume(tmp_path, capsys):
+    cfg = C.make_config("small", controller="open-loop", periods=1, seed=7)
+    out = tmp_path / "camp"
+    C.prepare_dir(out, cfg, 3)
+    assert C.run_campaign(cfg, 3, out, _Interrupted(), "RESUME") == 130
+    err = capsys.readouterr().err
+    assert err.endswith(f"\nfwuav campaign: interrupted; 1 of 3 runs are kept in {out / C.TABLE}. Resume with:\n"
+                        "  RESUME\n")
+    assert C.read_table(out).column("run_id").to_pylist() == [0]

@@ -183,3 +183,11 @@ def test_the_closed_loop_from_the_papers_state_is_the_recorded_one(setup):
     X0 = setup.orbit.state0.to_vector()[0]
     assert f.errors[0] == pytest.approx(float(np.linalg.norm(W_X * (load_scenario("paper_initial").state0.to_vector()[0]
                                                                      - X0))), rel=1e-12)
+
+
+def test_one_iteration_on_the_difference_jacobian_flies_its_directions(setup, paper_state):
+    """jacobian='difference', iterations=1: 3 starts + 12 difference rollouts (one per direction) + 3
+    step lengths = 18 rollouts, the budget max_rollouts counts (docs/mpc.md)."""
+    opt = rt.RealTimeOptions(jacobian="difference", iterations=1)
+    s = rt.solve(rt.boundary_problem(setup, opt), opt, paper_state, 0.0)
+    assert s.rollouts == opt.max_rollouts == 3 + 12 + 3 and s.steps == 1

@@ -15,7 +15,7 @@ from fwuav_sim.model.simulate import simulate
 from fwuav_sim.scenario import load_scenario
 from fwuav_sim.session import (BOUNDARY_TOL_RAD, TIME_TOL_S, CommandError, LockStep, Session, SimSettings,
                                boundary_samples, check_command, command_slot, contract, settings_from,
-                               startup_line)
+                               Verdict, startup_line)
 
 T = 0.0850518
 
@@ -176,3 +176,15 @@ def test_the_held_note_counts_and_lists_the_held_periods():
     for p in range(10):
         ten.decide(p, publishers=1)
     assert ten.held_note().endswith("(periods 0, 1, 2, 3, 4, 5, 6, 7, 8, 9)")
+
+
+def test_a_controller_awaited_for_half_a_second_is_waited_for_in_every_period():
+    """wait_for_controller_s > 0 (here 0.5 s) means a controller is expected: each lock-step period
+    waits for its command and, with none, times out (on_timeout hold) rather than flying open loop."""
+    lock = LockStep(SimSettings(wait_for_controller_s=0.5), "/fwuav/cmd")
+    assert lock.controller_expected(0) and lock.must_wait(0, 0)
+    assert lock.decide(0, 0) == Verdict(True, None, "warning",
+                                        "period 0: no command within 30 s: flying Delta = 0 (on_timeout = hold)")
+    assert lock.held == [0] and lock.never_commanded()
+    idle = LockStep(SimSettings(), "/fwuav/cmd")
+    assert not idle.controller_expected(0) and not idle.must_wait(0, 0)
