@@ -359,13 +359,14 @@ def test_a_controller_file_named_relative_to_the_working_folder_is_recorded_abso
     assert spec == f"{example}:PoincareFeedback" and sha == hashlib.sha256(example.read_bytes()).hexdigest()
 
 
-def test_each_worker_builds_the_controller_the_config_records(tmp_path):
+def test_each_worker_builds_the_controller_the_config_records(tmp_path, monkeypatch):
     from dataclasses import replace
 
     from fwuav_mpc.control.learned import SHIPPED_POLICY, load_policy, save_policy
     from fwuav_mpc.control.realtime import RealTimeOptions
     from fwuav_mpc.control.solver import SolverOptions
 
+    monkeypatch.setattr(C, "_CACHE", {})  # built here, not taken from an earlier test's cache
     cfg = C.make_config("small", controller="mpc", mpc_iterations=3, weighting="paper")
     ctrl = C._controller(cfg)[1]
     assert ctrl.solver.options == SolverOptions(max_iterations=3, time_budget_s=1e9) and ctrl.problem.weighting == "paper"
