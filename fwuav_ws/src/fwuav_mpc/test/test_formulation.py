@@ -97,6 +97,39 @@ def test_ineq_qp_is_box_qp_on_a_box_and_the_optimum_on_general_rows(rng):
         assert f(d) <= f(ref) + 1e-10 * abs(f(ref))
 
 
+def test_ineq_qp_at_a_degenerate_vertex_is_the_optimum(rng):
+    """Box |d| <= 0.1 and differences |d_k - d_(k-1)| <= 0.05 from d_0 = 0 (the authors' rows with a tight
+    box): d_2 = 0.1 is reached by two steps of 0.05, so the box row is the sum of two difference rows, a
+    degenerate vertex that made the Schur complement singular (LinAlgError). A gradient pulling every
+    component up puts the optimum there: feasible, and no higher than SLSQP's."""
+    n = 6
+    eye = np.eye(n)
+    diff = eye - np.eye(n, k=-1)  # d_k - d_(k-1), with d_(-1) = 0
+    A, b = np.concatenate([eye, -eye, diff, -diff]), np.r_[np.full(2 * n, 0.1), np.full(2 * n, 0.05)]
+    f = None
+    for _ in range(5):
+        H = np.diag(rng.uniform(0.5, 2.0, n))  # separable: each component wants to be as high as it may
+        g = H @ np.full(n, 1.0)  # the unconstrained optimum d = 1 lies far outside
+        d = ineq_qp(H, g, A, b)
+        f = lambda x: 0.5 * x @ H @ x - g @ x  # noqa: E731
+        ref = minimize(f, np.zeros(n), jac=lambda x: H @ x - g, method="SLSQP",
+                       constraints=[{"type": "ineq", "fun": lambda x: b - A @ x, "jac": lambda x: -A}],
+                       options={"ftol": 1e-14, "maxiter": 1000}).x
+        assert np.max(A @ d - b) <= 1e-12 and f(d) <= f(ref) + 1e-10 * abs(f(ref))
+        np.testing.assert_allclose(d, [0.05, 0.1, 0.1, 0.1, 0.1, 0.1], rtol=0, atol=1e-12)  # d_1: the vertex
+    assert f is not None
+
+
+@pytest.mark.parametrize("bound", [0.1, 0.075, 0.05])
+def test_the_authors_formulation_with_a_tight_box_solves(orbit, bound):
+    """delta_bound_rad below what the per-interval limit alone allows (0.25): the solve answers inside both
+    limits and lowers the cost (it raised LinAlgError from the paper's state at these bounds)."""
+    pb = problem_from(orbit, formulation="authors", delta_bound_rad=bound)
+    r = MpcSolver(pb, SolverOptions(max_iterations=3, max_jacobians=1, extra_starts=0)).solve(
+        load_scenario("paper_initial").state0, 0.0)
+    assert pb.feasible(r.z) and np.abs(r.z).max() <= bound + 1e-12 and r.cost < r.cost_at_zero
+
+
 def test_steps_keep_the_per_interval_limit(authors, rng):
     """The solver's steps from a feasible point stay feasible, and some limit is active at small
     damping (so the limit matters and is not just the box)."""

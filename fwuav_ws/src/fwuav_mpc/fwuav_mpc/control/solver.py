@@ -423,9 +423,12 @@ def ineq_qp(H: np.ndarray, g: np.ndarray, A: np.ndarray, b: np.ndarray, max_pass
     """argmin 1/2 d'Hd - g'd subject to A d <= b, H positive definite, b >= 0 (d = 0 feasible): the
     primal active-set method (Nocedal & Wright, Alg. 16.3) from d = 0, each pass an equality-
     constrained solve through the Schur complement A_W H^-1 A_W^T of the working set W. A blocking
-    constraint is never a combination of W (the step lies in W's null space), so W stays linearly
-    independent. Deterministic; returns the last feasible point if the pass limit (default 4 m) is
-    reached. For the per-interval Delta limit of the 'authors' formulation (box_qp: box only)."""
+    constraint that is a combination of W's rows (a degenerate vertex: |Delta_2| <= 0.1 is also reached
+    by two steps of 0.05, so the box row is the sum of two difference rows) is not added: it holds with W
+    and is checked again as soon as W changes; adding it made the Schur complement singular (LinAlgError
+    from the paper's state with delta_bound_rad 0.1, 0.075 or 0.05). W stays linearly independent.
+    Deterministic; returns the last feasible point if the pass limit (default 4 m) is reached. For the
+    per-interval Delta limit of the 'authors' formulation (box_qp: box only)."""
     n, m = len(g), len(b)
     max_passes = 4 * m if max_passes is None else max_passes
     sol = _cholesky_solve(H, np.concatenate([g[:, None], A.T], axis=1))
@@ -459,5 +462,12 @@ def ineq_qp(H: np.ndarray, g: np.ndarray, A: np.ndarray, b: np.ndarray, max_pass
             d = x
             continue
         d = d + cand[j] * p
-        W.append(j)
+        if not (W and _in_row_space(A[W], A[j])):
+            W.append(j)
     return d
+
+
+def _in_row_space(rows: np.ndarray, a: np.ndarray, rtol: float = 1e-10) -> bool:
+    """Whether ``a`` is, to ``rtol`` of its norm, a combination of ``rows`` (least squares residual)."""
+    coef = np.linalg.lstsq(rows.T, a, rcond=None)[0]
+    return float(np.linalg.norm(rows.T @ coef - a)) <= rtol * float(np.linalg.norm(a))
