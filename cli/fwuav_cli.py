@@ -77,7 +77,8 @@ def cmd_exec(args: argparse.Namespace) -> int:
 
 #: The commands that live in the packages, one verb module each (``add_arguments``, ``main``).
 VERBS = (
-    "fwuav_mpc.verb.demo", "fwuav_mpc.verb.mpc", "fwuav_mpc.verb.controller", "fwuav_sim.verb.hover", "fwuav_sim.verb.sensitivity",
+    "fwuav_mpc.verb.demo", "fwuav_mpc.verb.mpc", "fwuav_mpc.verb.controller", "fwuav_sim.verb.hover", "fwuav_sim.verb.orbit",
+    "fwuav_sim.verb.sensitivity",
     "fwuav_sim.verb.abdomen_study", "fwuav_sim.verb.simulate", "fwuav_sim.verb.sim", "fwuav_sim.verb.record",
     "fwuav_sim.verb.replay", "fwuav_sim.verb.plot", "fwuav_mpc.verb.bench", "fwuav_mpc.verb.campaign",
     "fwuav_mpc.verb.campaign_plot", "fwuav_mpc.verb.fig4_replay", "fwuav_mpc.verb.train",

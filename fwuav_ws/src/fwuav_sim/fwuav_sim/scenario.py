@@ -11,7 +11,9 @@ Layout (every key is checked; unknown keys are refused)::
                     x_dot: [3], Omega: [3]}
     simulation:   {periods, substeps_per_period: 100, envelope: {max_speed, max_rate}}
     delta:        {n_s: 10, periods: [6 x (n_s+1) knot values per period]}   # optional (§8)
-    orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover, not read
+    mean_velocity: [3]   # optional, m/s NED: an orbit's displacement per period over T (0: hover;
+                         # written by ./fwuav orbit: x(t + T) = x(t) + v T on the orbit, docs/maneuvers.md)
+    orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover and ./fwuav orbit, not read
 """
 from __future__ import annotations
 
@@ -52,6 +54,12 @@ class Scenario:
     delta: DeltaSchedule | None
     text: str
     delta_rates: str = DELTA_RATES[0]  #: whether the joint motion carries dDelta/dt (docs/model.md §3.3)
+    mean_velocity: tuple = (0.0, 0.0, 0.0)  #: m/s, NED: an orbit's displacement per period / T (0: hover)
+
+    @property
+    def displacement_m(self) -> np.ndarray:
+        """(3,) the orbit's displacement per period, mean_velocity x T [m, NED]."""
+        return np.asarray(self.mean_velocity, dtype=float) * float(self.kinematics.T)
 
 
 #: How a YAML value that is not a mapping reads to its writer.
@@ -154,7 +162,8 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
         doc = yamlfile.load(text, file or source)
     except yamlfile.YamlFileError as exc:
         raise ScenarioError(str(exc)) from None
-    doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"}, {"model", "delta", "orbit"})
+    doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"},
+                   {"model", "delta", "orbit", "mean_velocity"})
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
 
@@ -195,7 +204,8 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
                             f"got {substeps!r}")
     envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
     delta = _delta(doc["delta"], "delta", 1.0 / kin.f, delta_rates) if "delta" in doc else None
-    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates)
+    mean_velocity = tuple(float(v) for v in _vector(doc.get("mean_velocity", [0.0, 0.0, 0.0]), "mean_velocity", (3,)))
+    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates, mean_velocity)
 
 
 def with_variant(scenario: Scenario, variant: str) -> Scenario:

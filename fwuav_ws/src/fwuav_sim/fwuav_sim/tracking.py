@@ -1,7 +1,9 @@
-"""The tracking error of a flight against a reference hover orbit X_d(t) and the weights of the
+"""The tracking error of a flight against a reference orbit X_d(t) and the weights of the
 weighted error ||W_x o (X - X_d)|| (docs/model.md §8), no ROS.
 
-The reference repeats every period: row k of ``reference_rows`` is X_d at substep k of any period.
+The reference repeats every period: row k of ``reference_rows`` is X_d at substep k of any period, up to
+the orbit's origin: an orbit of mean velocity v (docs/maneuvers.md) is displaced by v T every period, so
+X_d at substep k of period p is row k with its position moved by p v T (``origin_m``; 0 for hover).
 Used by the simulator node (one TrackingError message per body state, against the reference it names
 on /fwuav/simulator_info), the controllers (their figure of merit), the demo's summary and Fig. 4.
 """
@@ -46,10 +48,15 @@ class TrackingError(NamedTuple):
     weighted: np.ndarray
 
 
-def tracking_error(X: np.ndarray, substep: np.ndarray, X_ref: np.ndarray) -> TrackingError:
+def tracking_error(X: np.ndarray, substep: np.ndarray, X_ref: np.ndarray,
+                   origin_m: np.ndarray | None = None) -> TrackingError:
     """Errors of the 18-vectors X (N, 18) at substeps ``substep`` (N,) of their periods against
-    the reference rows X_ref (S, 18) (docs/model.md §8)."""
+    the reference rows X_ref (S, 18) moved to ``origin_m`` ((N, 3) or (3,) [m]: where the orbit's period
+    started, p v T for a moving orbit; None: 0) (docs/model.md §8)."""
     Xd = X_ref[np.asarray(substep) % len(X_ref)]
+    if origin_m is not None:
+        Xd = Xd.copy()
+        Xd[:, 0:3] += origin_m
     R = np.swapaxes(X[:, 3:12].reshape(-1, 3, 3), 1, 2)
     R_d = np.swapaxes(Xd[:, 3:12].reshape(-1, 3, 3), 1, 2)
     return TrackingError(X[:, 0:3] - Xd[:, 0:3], rotation_vector(R, R_d), X[:, 12:15] - Xd[:, 12:15],

@@ -284,8 +284,8 @@ def test_found_is_decided_by_the_refinement_check(monkeypatch, passes):
 
     real = hover.refinement_check
 
-    def check(model, kin, s0, substeps):
-        r = real(model, kin, s0, substeps)
+    def check(model, kin, s0, substeps, velocity_mps=(0.0, 0.0, 0.0)):
+        r = real(model, kin, s0, substeps, velocity_mps)
         return r if passes else hover.Refinement(r.substeps, r.x_m, r.x_dot_mps, (1.0,) * 3, r.J)
 
     monkeypatch.setattr(hover, "refinement_check", check)

@@ -117,13 +117,31 @@ class ControlSetup:
         """(substeps_per_period, 18) the reference at every substep of one period (row 0: a boundary)."""
         return reference_rows(self.orbit, self.substeps_per_period)
 
-    def boundary(self, period: int, t_s: float, state: BodyState) -> "Boundary":
-        """The Boundary a controller is given at the start of ``period``."""
-        return Boundary(period, float(t_s), state, state.to_vector()[0] - self.X_ref[0])
+    @property
+    def displacement_m(self) -> np.ndarray:
+        """(3,) how far the reference moves in one period [m, NED]: v T of an orbit of mean velocity v
+        (docs/maneuvers.md); 0 for a hover orbit."""
+        return self.orbit.displacement_m
 
-    def weighted_error(self, state: BodyState) -> float:
-        """||W_x o (X - X_d)|| of a boundary state (batch 1): the paper's figure of merit."""
-        return float(np.linalg.norm(W_X * (state.to_vector() - self.X_ref[0]), axis=-1)[0])
+    def origin_m(self, period: int) -> np.ndarray:
+        """(3,) where the reference orbit's period ``period`` starts, relative to its first [m]: p v T."""
+        return period * self.displacement_m
+
+    def relative(self, period: int, state: BodyState) -> BodyState:
+        """``state`` at the boundary of ``period`` in the frame of that period's reference: its position less
+        origin_m(period). The flight is the same from there (nothing depends on where the vehicle is), so a
+        controller of the hover orbit tracks a moving orbit as it tracks hover."""
+        return state._replace(x=state.x - self.origin_m(period)) if np.any(self.displacement_m) else state
+
+    def boundary(self, period: int, t_s: float, state: BodyState) -> "Boundary":
+        """The Boundary a controller is given at the start of ``period`` (its state relative to that
+        period's reference, ``relative``)."""
+        rel = self.relative(period, state)
+        return Boundary(period, float(t_s), rel, rel.to_vector()[0] - self.X_ref[0])
+
+    def weighted_error(self, state: BodyState, period: int = 0) -> float:
+        """||W_x o (X - X_d)|| of the boundary state of ``period`` (batch 1): the paper's figure of merit."""
+        return float(np.linalg.norm(W_X * (self.relative(period, state).to_vector() - self.X_ref[0]), axis=-1)[0])
 
     def predict_boundary(self, state: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
         """The next boundary state after one period flown from ``state`` with ``knots`` (6, n_s + 1)
@@ -153,8 +171,10 @@ class Boundary(NamedTuple):
     """What a controller sees at the start of a period.
 
     period: the index of the period about to be flown; t_s: its start (simulation time) [s];
-    state: the measured body state (batch 1); error: X - X_d, the 18-vector error against the
-    reference at the boundary (docs/model.md §1: x, R column-major, x_dot, Omega).
+    state: the measured body state (batch 1), its position relative to where the reference's period starts
+    (the same as measured for a hover orbit; less p v T for an orbit of mean velocity v,
+    ControlSetup.relative); error: X - X_d, the 18-vector error against the reference at the boundary
+    (docs/model.md §1: x, R column-major, x_dot, Omega).
     """
 
     period: int

@@ -57,7 +57,7 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
     setup: ControlSetup = controller.setup
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, sim_settings(setup))
-    errors, commands, compute_s, status, boundaries = [setup.weighted_error(session.state)], [], [], None, []
+    errors, commands, compute_s, status, boundaries = [setup.weighted_error(session.state, 0)], [], [], None, []
     for _ in range(periods):
         boundary = setup.boundary(session.period_index, session.period_start_s, session.state)
         boundaries.append(boundary)
@@ -75,5 +75,5 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
         if out.status is not None:
             status = f"period {out.period_index}: {out.status}"
             break
-        errors.append(setup.weighted_error(session.state))
+        errors.append(setup.weighted_error(session.state, session.period_index))
     return Flight(errors, commands, compute_s, status, boundaries)

@@ -27,9 +27,13 @@ TANGENT_WEIGHTS = np.r_[np.full(3, 15.0), np.full(3, 1.5 * np.sqrt(2.0)), np.ful
 STATE_STEP, INPUT_STEP = 1e-6, 1e-4
 
 
-def tangent_error(setup: ControlSetup, state: BodyState) -> np.ndarray:
-    """(B, 12) tangent coordinates of boundary states (batch B) against the reference X_d(0)."""
+def tangent_error(setup: ControlSetup, state: BodyState, periods_ahead: int = 0) -> np.ndarray:
+    """(B, 12) tangent coordinates of boundary states (batch B, relative to this period's reference:
+    ControlSetup.relative) against the reference X_d(0), or ``periods_ahead`` periods on (moved by that
+    many v T: the target of a prediction)."""
     ref = setup.orbit.state0
+    if periods_ahead:
+        ref = ref._replace(x=ref.x + periods_ahead * setup.displacement_m)
     R_d = np.broadcast_to(ref.R[0], state.R.shape)
     return np.concatenate([state.x - ref.x, rotation_vector(state.R, R_d), state.x_dot - ref.x_dot,
                            state.Omega - ref.Omega], axis=1)
@@ -54,7 +58,7 @@ def next_boundary(setup: ControlSetup, state: BodyState, t0_s: float, u: np.ndar
     kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
     traj = simulate(orbit.model, kin, state, 1, setup.substeps_per_period, delta=setup.schedule(knots, t0_s),
                     t0_s=t0_s, envelope=orbit.envelope)
-    return tangent_error(setup, traj.state_at(setup.substeps_per_period))
+    return tangent_error(setup, traj.state_at(setup.substeps_per_period), periods_ahead=1)
 
 
 def one_period(setup: ControlSetup, dx: np.ndarray, u: np.ndarray) -> np.ndarray:

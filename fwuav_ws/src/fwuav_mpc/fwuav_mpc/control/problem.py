@@ -92,6 +92,7 @@ class MpcProblem:
     delta_step_rad: float | None = None
     weighting: str = WEIGHTINGS[0]
     delta_rates: str = DELTA_RATES[0]
+    displacement_m: tuple = (0.0, 0.0, 0.0)  #: the reference's displacement per period, v T [m] (0: hover)
 
     def __post_init__(self) -> None:
         check_weighting(self.weighting)
@@ -164,8 +165,12 @@ class MpcProblem:
         return knot_weights(self.n_knots, self.n_s, self.weighting)
 
     def X_d(self) -> np.ndarray:
-        """(N_p, 18) the reference at t_1 .. t_{N_p}: the orbit repeated every period."""
-        return self.X_ref[(np.arange(self.n_knots) % self.n_s) + 1]  # t_i with i = 1..N_p
+        """(N_p, 18) the reference at t_1 .. t_{N_p}: the orbit repeated every period, moved by its
+        displacement per period (0 for hover) in each period after the first."""
+        i = np.arange(self.n_knots)
+        X = self.X_ref[(i % self.n_s) + 1].copy()  # t_i with i = 1..N_p
+        X[:, 0:3] += (i // self.n_s)[:, None] * np.asarray(self.displacement_m)[None]
+        return X
 
 
 def problem_from(orbit: Scenario, **kw) -> MpcProblem:
@@ -177,6 +182,7 @@ def problem_from(orbit: Scenario, **kw) -> MpcProblem:
     X = traj.rows_of(0).to_vector()
     kw.setdefault("substeps_per_period", S)
     kw.setdefault("delta_rates", orbit.delta_rates)
+    kw.setdefault("displacement_m", tuple(orbit.displacement_m))
     return MpcProblem(model=orbit.model, kinematics=orbit.kinematics, X_ref=X[:: S // n_s], **kw)
 
 

@@ -28,7 +28,7 @@ from fwuav_sim.model.state import BodyState
 from fwuav_sim.outputs import OutputError, check_dir, finite
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
-from fwuav_sim.scenario import REFERENCE, load_scenario, resolve
+from fwuav_sim.scenario import REFERENCE, ScenarioError, load_scenario, resolve
 from fwuav_sim.topics import topic
 
 from fwuav_mpc.control.controller import ControllerError, ControlSetup
@@ -51,23 +51,42 @@ def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
 
-def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with") -> Path:
+def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with", reference: str | None = None) -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
-    the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3);
-    written next to the results."""
-    doc = yaml.safe_load(resolve(REFERENCE[variant]).read_text())
+    the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3); with
+    another ``reference`` than the variant's hover orbit (a forward orbit, say), its initial state moved
+    by the paper's perturbation (the tangent offset of the paper's initial state from the hover orbit:
+    the same weighted error); written next to the results."""
+    name = reference or REFERENCE[variant]
+    doc = yaml.safe_load(resolve(name).read_text())
     doc.pop("orbit", None)
     doc.setdefault("model", {})["delta_rates"] = delta_rates
-    doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
+    if name == REFERENCE[variant]:
+        doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
+        what = f"{INITIAL} initial state"
+    else:
+        doc["initial_state"] = perturbed_like_the_paper(name, variant)
+        what = f"the paper's perturbation of {REFERENCE[variant]} applied to its initial state"
     doc["simulation"] = {"periods": periods, "substeps_per_period": 100}
     path = out / "scenario.yaml"
-    path.write_text(f"# ./fwuav demo: {INITIAL} initial state on the {REFERENCE[variant]} kinematics\n"
-                    + yaml.safe_dump(doc, sort_keys=False))
+    path.write_text(f"# ./fwuav demo: {what} on the {name} kinematics\n" + yaml.safe_dump(doc, sort_keys=False))
     return path
 
 
+def perturbed_like_the_paper(reference: str, variant: str) -> dict:
+    """The initial_state block of ``reference``'s initial state moved by the paper's perturbation: the
+    tangent offset (x, log R, x_dot, Omega) of paper_initial from the variant's hover orbit."""
+    from fwuav_mpc.control.poincare import perturbed, tangent_error
+
+    hover = ControlSetup(reference=REFERENCE[variant], variant=variant)
+    dx = tangent_error(hover, load_scenario(INITIAL).state0)
+    s = perturbed(ControlSetup(reference=reference, variant=variant), dx)
+    return {"x": s.x[0].tolist(), "R": {"matrix": s.R[0].tolist(), "project_to_so3": True},
+            "x_dot": s.x_dot[0].tolist(), "Omega": s.Omega[0].tolist()}
+
+
 def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict,
-                    real_time_factor: float = 0.0) -> dict:
+                    real_time_factor: float = 0.0, reference: str | None = None) -> dict:
     """Recorder, controller node and simulator processes; returns the exit code and log of the
     simulator. ``mpc_params``: the controller node's parameters (``controller``: the MPC by default).
     real_time_factor 0: lock-step; > 0: the simulator runs free at that pace after the first period's
@@ -81,7 +100,8 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     # free-running, the controller answers two periods ahead (one slow solve is still in time) and its
     # compiled model keeps to one thread: the simulator and the recorder need the other core to hold the
     # pace (docs/mpc.md#the-real-time-mpc-rt-mpc)
-    mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": REFERENCE[variant],
+    reference = reference or REFERENCE[variant]
+    mpc = NodeProcess("fwuav_mpc.ros.controller_node", {"periods": periods, "reference": reference,
                                                         "variant": variant, "ahead": free,
                                                         "ahead_periods": FREE_RUNNING_LEAD if free else 1,
                                                         "kernel_threads": 1 if free else 0, **mpc_params},
@@ -92,7 +112,8 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
         mpc.wait_for(" ready (")
         budget = float(mpc_params.get("time_budget_s", 600.0))
         sim = NodeProcess("fwuav_sim.ros.sim_node", {
-            "scenario": str(scenario), "variant": variant, "periods": periods, "lockstep": not free,
+            "scenario": str(scenario), "reference": reference, "variant": variant, "periods": periods,
+            "lockstep": not free,
             "real_time_factor": real_time_factor if free else 1.0, "wait_first_command": free, "wait_for_subscribers": 2,
             "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold",
             "sixth_control": SIXTH_CONTROL[mpc_params.get("formulation", "paper")]},
@@ -229,8 +250,10 @@ class Flight(NamedTuple):
     T: float
 
 
-def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: str) -> Flight:
-    """The flight recorded in out/bag from ``scenario`` (the demo's and ``./fwuav bench --only realtime``'s)."""
+def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: str,
+            reference: str | None = None) -> Flight:
+    """The flight recorded in out/bag from ``scenario`` (the demo's and ``./fwuav bench --only realtime``'s),
+    against ``reference`` (default: the variant's hover orbit)."""
     ctrl = load_series(out / "bag")
     sc = load_scenario(str(scenario))
     S = sc.substeps_per_period
@@ -238,11 +261,13 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
     n_free = int(free.n_valid[0])
     free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
-    X_ref = reference_rows(load_scenario(REFERENCE[variant]), S)
+    orbit = load_scenario(reference or REFERENCE[variant])
+    X_ref = reference_rows(orbit, S)
     Xc = BodyState(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"]).to_vector()
     Xu = BodyState(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"]).to_vector()
-    err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref).weighted  # the MPC node's TrackingError, per sample
-    err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref).weighted
+    origin = lambda n: (np.arange(n) // S)[:, None] * orbit.displacement_m[None]  # noqa: E731 (p v T)
+    err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref, origin(len(Xc))).weighted  # the simulator's TrackingError
+    err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref, origin(len(Xu))).weighted
     cmds, status = commands_and_status(out / "bag")
     boundaries = []
     for p in range(periods + 1):
@@ -267,14 +292,16 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 
-def check_controller(spec: str, variant: str, formulation: str, delta_rates: str = "", policy: str | None = None) -> str:
+def check_controller(spec: str, variant: str, formulation: str, delta_rates: str = "", policy: str | None = None,
+                     reference: str | None = None) -> str:
     """The controller spec as the node gets it (a file path made absolute), after a dry run of a
     controller of the user's in this process (controller.dry_run; the learned controller is built with
     ``policy``, so a policy for another plant is refused here): ControllerError in one line."""
     where, sep, name = spec.rpartition(":")
     if sep and (where.endswith(".py") or "/" in where):
         spec = f"{Path(where).expanduser().resolve()}:{name}"
-    dry_run(spec, ControlSetup(reference=REFERENCE[variant], variant=variant, sixth_control=SIXTH_CONTROL[formulation],
+    dry_run(spec, ControlSetup(reference=reference or REFERENCE[variant], variant=variant,
+                               sixth_control=SIXTH_CONTROL[formulation],
                                delta_rates=delta_rates), **({"policy": policy} if spec == "learned" else {}))
     return spec
 
@@ -302,12 +329,17 @@ def main(args) -> int:
               f"is {spec})", file=sys.stderr)
         return 2
     policy = str(Path(policy).expanduser().resolve()) if policy else None
+    reference = getattr(args, "reference", None)
     try:  # a new or empty folder; a non-empty one is refused before any work (docs/commands.md, outputs), as a
         check_demo_folder(out, bool(getattr(args, "force", False)))  # controller that fails its first period
+        reference = check_reference(reference, args.variant)
         controller = check_controller(spec, args.variant, formulation,
-                                      getattr(args, "delta_rates", None) or "", policy)
+                                      getattr(args, "delta_rates", None) or "", policy, reference)
     except OutputError as exc:
         print(f"fwuav demo: {exc}", file=sys.stderr)
+        return 2
+    except ScenarioError as exc:
+        print(f"fwuav demo: --reference {exc}", file=sys.stderr)
         return 2
     except ControllerError as exc:
         print(f"fwuav demo: --controller {exc}", file=sys.stderr)
@@ -315,7 +347,7 @@ def main(args) -> int:
     out.mkdir(parents=True, exist_ok=True)
     phase = ["flying"]  # where an interrupt lands: flying, analysing (the nodes are stopped by then)
     try:
-        return _run(args, out, periods, controller, policy, phase)
+        return _run(args, out, periods, controller, policy, phase, reference)
     except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
         return interrupted(out, periods, phase[0])
     except NodesEnded as exc:
@@ -328,7 +360,21 @@ def main(args) -> int:
         return 1
 
 
-def _run(args, out: Path, periods: int, controller: str, policy: str | None = None, phase: list | None = None) -> int:
+def check_reference(reference: str | None, variant: str) -> str | None:
+    """The reference orbit of --reference made absolute if it is a file (None: the variant's hover orbit);
+    ScenarioError if it does not load or is an orbit of the other variant."""
+    if reference is None:
+        return None
+    orbit = load_scenario(reference)
+    if orbit.model.aero.variant != variant:
+        raise ScenarioError(f"{reference}: an orbit of the {orbit.model.aero.variant} variant; give --variant "
+                            f"{orbit.model.aero.variant}")
+    path = Path(reference).expanduser()
+    return str(path.resolve()) if path.exists() else reference
+
+
+def _run(args, out: Path, periods: int, controller: str, policy: str | None = None, phase: list | None = None,
+         reference: str | None = None) -> int:
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,
@@ -347,22 +393,22 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                                     ("delta_rates", getattr(args, "delta_rates", None)),
                                     ("policy", policy)) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"))
-    run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf)
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference)
+    run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference)
     if phase is not None:
         phase[0] = "analysing"
     wall = time.perf_counter() - t0
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
-    flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"))
+    flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"), reference)
     np.savez(out / "uncontrolled.npz", **flight.free_rows)
     T, solves = flight.T, flight.solves
     ok, why = outcome(flight.boundaries, solves, flight.cmds, periods, run["sim_rc"], flight.late)
     times = [v["solve_time_s"] for v in solves]
     summary = {
         "periods": periods, "variant": variant, "outcome": "stabilised" if ok else "not stabilised",
-        "controller": controller, "mode": mode,
+        "controller": controller, "mode": mode, "reference": reference or REFERENCE[variant],
         "real_time_factor": rtf if rtf > 0 else None,
         "periods_flown_without_their_command": flight.late,
         "outcome_reasons": why, "wall_time_s": wall, "output": str(out), "flapping_period_s": T,

@@ -76,6 +76,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="0 (default): lock-step; R in (0, 10]: the simulator runs free at R x real time after the "
                              "first period's command and the controller answers two periods ahead (docs/model.md §8.3); the "
                              "summary names every period whose command came too late")
+    parser.add_argument("--reference", metavar="ORBIT",
+                        help="the orbit to track (a shipped name or an orbit file, e.g. one of ./fwuav orbit: "
+                             "forward or climbing flight), from its initial state moved by the paper's perturbation "
+                             "(default: the variant's hover orbit, from the paper's initial state)")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
                         help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")

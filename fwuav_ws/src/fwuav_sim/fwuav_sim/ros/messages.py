@@ -90,12 +90,19 @@ class SampleMessages:
     simulator node: five messages per substep). Arrays are turned into lists once per period.
     """
 
-    def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None) -> None:
+    def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None,
+                 displacement_m: np.ndarray | None = None) -> None:
+        """X_ref (S, 18): the reference's rows, if any; displacement_m (3,): how far it moves in a period
+        (v T of an orbit of mean velocity v; None: hover)."""
         self.s = samples
         self.S = substeps_per_period
         self.tracking = None  # the rows' tracking errors against X_ref (S, 18), if given
         if X_ref is not None:
-            e = tracking_error(samples.state.to_vector(), np.arange(len(samples.t)) % substeps_per_period, X_ref)
+            rows = np.arange(len(samples.t))
+            origin = None
+            if displacement_m is not None and np.any(displacement_m):  # row S opens the next period
+                origin = (samples.period_index + rows // substeps_per_period)[:, None] * np.asarray(displacement_m)
+            e = tracking_error(samples.state.to_vector(), rows % substeps_per_period, X_ref, origin)
             self.tracking = [a.tolist() for a in e]
             self._error = TrackingError()
             self._error.header.frame_id = INERTIAL_FRAME

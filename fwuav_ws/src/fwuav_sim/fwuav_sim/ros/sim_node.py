@@ -83,21 +83,22 @@ class SimNode(Node):
         self.lockstep = LockStep(self.settings, self.command_topic)
         reference = values["reference"] or reference_of(scenario)
         self.contract = contract(self.settings, scenario, values["scenario"], reference)
-        self.X_ref = self._reference_rows(reference, scenario)
+        self.X_ref, self.displacement_m = self._reference_rows(reference, scenario)
         self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
 
-    def _reference_rows(self, reference: str, scenario) -> np.ndarray | None:
+    def _reference_rows(self, reference: str, scenario) -> tuple[np.ndarray | None, np.ndarray | None]:
         """X_d at every substep of one period (tracking.reference_rows) of the reference orbit, flown by
-        this node's variant; None without a reference (then no tracking error is published)."""
+        this node's variant, and how far it moves in a period (v T; docs/maneuvers.md); (None, None)
+        without a reference (then no tracking error is published)."""
         if not reference:
-            return None
+            return None, None
         try:
             orbit = with_variant(load_scenario(reference), scenario.model.aero.variant)
         except ScenarioError as exc:
             raise ScenarioError(f"reference: {exc}") from None
-        return reference_rows(orbit, self.settings.substeps_per_period)
+        return reference_rows(orbit, self.settings.substeps_per_period), orbit.displacement_m
 
     # -- commands (the decisions are session.LockStep's) --------------------------------------
     def _on_command(self, msg) -> None:
@@ -195,7 +196,8 @@ class SimNode(Node):
             p = self.session.period_index
             if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
                 self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
-            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, self.X_ref), 0)
+            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, self.X_ref,
+                                                     self.displacement_m), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
             if not go:
@@ -205,7 +207,7 @@ class SimNode(Node):
             if stop.requested:
                 break
             samples = self.session.fly_period(knots)
-            msgs = ros_io.SampleMessages(samples, S, self.X_ref)
+            msgs = ros_io.SampleMessages(samples, S, self.X_ref, self.displacement_m)
             last = (msgs, samples)
             self.publish_joints(msgs, 0)
             for row in range(1, min(S, samples.n_valid)):

@@ -1,4 +1,5 @@
-"""Hover orbits (paper §4.3, docs/model.md §7): the published optimization problem and its solver.
+"""Hover orbits (paper §4.3, docs/model.md §7): the published optimization problem and its solver,
+and its extension to orbits of a commanded mean velocity (forward, climbing flight: docs/maneuvers.md).
 
 Decision variables: the symmetric wing stroke, the abdomen stroke, the flapping frequency and the
 initial body state of a planar periodic hover (20 with abdomen undulation, 18 with the abdomen
@@ -17,6 +18,11 @@ constraints, scaled as published: x1, x3 (T) - (0) [m], 1e-2 x the pitch change 
 1e-1 x (x_dot_1, x_dot_3) changes [m/s], 1e-3 x the Omega_2 change [rad/s], and x_dot_2(0) [m/s].
 A reported orbit must also meet the floors on the full residuals (ORBIT_X_M, ORBIT_X_DOT_MPS) and
 pass the refinement check (refinement_check: it closes and keeps its J at 2x and 4x the substeps).
+
+A mean velocity v = (v1, 0, v3) [m/s, NED: v3 < 0 climbs] replaces x(T) = x(0) by x(T) - x(0) = v T with
+T = 1/f (the maneuvers' orbits: the paper's remark that its construction extends to forward flight and
+climbing); everything else is as above, hover is v = 0. A lateral mean velocity is refused: symmetric
+wings fly planar orbits.
 phi_K is kept below PHI_K_MAX < 1: at phi_K = 1 the stroke reversal is impulsive (docs/model.md §7).
 """
 from __future__ import annotations
@@ -61,6 +67,7 @@ CONSTRAINT_NAMES = ("x1", "x3", "theta_B", "x_dot_1", "x_dot_3", "Omega_2", "x_d
 ORBIT_X_M, ORBIT_X_DOT_MPS = 1e-6, 1e-5  #: largest full one-period residuals of a reported orbit
 ORBIT_TOL = 1e-7  #: largest scaled constraint violation of a reported orbit
 PENALTY = 1e3  #: J and constraint values of a trajectory that leaves the (wide) envelope
+MAX_SPEED_MPS = 5.0  #: the largest mean-velocity component an orbit is sought for (a Monarch cruises at ~2 m/s)
 
 
 def cost_J(t_s: np.ndarray, E_J: np.ndarray) -> np.ndarray:
@@ -78,6 +85,7 @@ class HoverProblem:
     substeps_per_period: int = 200
     lower: dict = field(default_factory=dict)  #: overrides of the published bounds, by name
     upper: dict = field(default_factory=dict)
+    velocity_mps: tuple = (0.0, 0.0, 0.0)  #: the orbit's mean velocity v [m/s, NED]: x(T) - x(0) = v T
     model: FlightModel = field(init=False, repr=False)
     names: tuple = field(init=False)
     lb: np.ndarray = field(init=False, repr=False)
@@ -86,6 +94,14 @@ class HoverProblem:
     def __post_init__(self) -> None:
         if self.abdomen not in ("varying", "fixed"):
             raise ParameterError(f"abdomen: must be varying or fixed, got {self.abdomen!r}")
+        v = tuple(float(c) for c in self.velocity_mps)
+        if len(v) != 3 or not all(np.isfinite(v)) or max(abs(c) for c in v) > MAX_SPEED_MPS:
+            raise ParameterError(f"velocity: must be 3 finite components within +-{MAX_SPEED_MPS:g} m/s, got "
+                                 f"{self.velocity_mps!r}")
+        if v[1] != 0.0:
+            raise ParameterError(f"velocity: the lateral component must be 0 (symmetric wings fly planar orbits, "
+                                 f"docs/maneuvers.md), got {v[1]:g} m/s")
+        object.__setattr__(self, "velocity_mps", v)
         rows = [v for v in VARIABLES if not (self.abdomen == "fixed" and v[0] in FIXED_ABDOMEN_DROPS)]
         names = tuple(r[0] for r in rows)
         for given in (self.lower, self.upper):
@@ -159,7 +175,7 @@ class Evaluation:
         E = hover_energy(problem.model.params, tr.x.reshape(B * N, 3), tr.x_dot.reshape(B * N, 3)).reshape(B, N)
         self.J = cost_J(tr.t, E)
         end = tr.state_at(S)
-        dx = end.x - s0.x
+        dx = end.x - s0.x - np.asarray(problem.velocity_mps)[None] / np.asarray(kin.f).reshape(-1, 1)  # - v T
         pitch = np.arctan2(end.R[:, 0, 2], end.R[:, 0, 0]) - np.arctan2(s0.R[:, 0, 2], s0.R[:, 0, 0])
         dv = end.x_dot - s0.x_dot
         dw = end.Omega - s0.Omega
@@ -229,17 +245,19 @@ class Refinement:
 
 
 def refinement_check(model: FlightModel, kin: FlappingKinematics, state0: BodyState,
-                     substeps_per_period: int) -> Refinement:
-    """Fly one orbit one period at substeps_per_period x REFINE_FACTORS: closure and J of each flight.
-    The one test of "found" for the optimizer and of every shipped orbit_*.yaml (docs/model.md §7)."""
+                     substeps_per_period: int, velocity_mps=(0.0, 0.0, 0.0)) -> Refinement:
+    """Fly one orbit one period at substeps_per_period x REFINE_FACTORS: closure (x against x(0) + v T)
+    and J of each flight. The one test of "found" for the optimizer and of every shipped orbit_*.yaml
+    (docs/model.md §7)."""
     out = {k: [] for k in ("substeps", "x_m", "x_dot_mps", "Omega_radps", "J")}
+    displacement = np.asarray(velocity_mps, dtype=float) * float(kin.T)
     for k in REFINE_FACTORS:
         S = int(substeps_per_period) * k
         tr = simulate(model, kin, state0, 1, S, envelope=Envelope(max_speed=50.0, max_rate=5000.0))
         end = tr.state_at(S)
         E = hover_energy(model.params, tr.x[0], tr.x_dot[0])
         out["substeps"].append(S)
-        out["x_m"].append(float(np.linalg.norm(end.x[0] - state0.x[0])))
+        out["x_m"].append(float(np.linalg.norm(end.x[0] - state0.x[0] - displacement)))
         out["x_dot_mps"].append(float(np.linalg.norm(end.x_dot[0] - state0.x_dot[0])))
         out["Omega_radps"].append(float(np.linalg.norm(end.Omega[0] - state0.Omega[0])))
         out["J"].append(float(cost_J(tr.t[0], E)))
@@ -258,7 +276,7 @@ def feasibility_statement() -> str:
 def refine_vector(problem: HoverProblem, v: np.ndarray) -> Refinement:
     """refinement_check of one decision vector of a problem."""
     kin, s0 = unpack(problem, np.asarray(v, dtype=float)[None])
-    return refinement_check(problem.model, kin, s0, problem.substeps_per_period)
+    return refinement_check(problem.model, kin, s0, problem.substeps_per_period, problem.velocity_mps)
 
 
 #: Weight of the scaled violation in the merit J + MERIT_WEIGHT x violation_sum (screening, abandonment).
