@@ -21,13 +21,14 @@ class PoincareFeedback(Controller):
 
     def __init__(self, setup: ControlSetup, lam: float = 1.0, bound_rad: float = 0.2) -> None:
         super().__init__(setup)
-        A, B = cached_jacobians(setup)
-        self.K = least_squares_gain(A, B, lam)
-        self.bound_rad = min(bound_rad, setup.delta_bound_rad)
+        self.lam, self.bound_rad, self.K = lam, min(bound_rad, setup.delta_bound_rad), {}
 
     def compute(self, boundary) -> Command:
-        dx = tangent_error(self.setup, boundary.state)[0]
-        u = np.clip(-self.K @ dx, -self.bound_rad, self.bound_rad)
+        setup = self.setup_of(boundary)  # the orbit this period tracks (on a path, the boundary names it)
+        if setup.reference not in self.K:  # one gain per orbit, from its map's Jacobians
+            self.K[setup.reference] = least_squares_gain(*cached_jacobians(setup), self.lam)
+        dx = tangent_error(setup, boundary.state)[0]
+        u = np.clip(-self.K[setup.reference] @ dx, -self.bound_rad, self.bound_rad)
         return Command(self.setup.knots_from_interior(u), message=f"linear Poincare feedback, |dx| {np.linalg.norm(dx):.3g}")
 
 

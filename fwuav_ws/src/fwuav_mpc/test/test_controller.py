@@ -179,7 +179,8 @@ def test_the_example_stabilises_the_paper_closed_loop_offline():
     first = fly(first_controller, 6)
     second_controller = make_controller(EXAMPLE, ControlSetup(variant=""))  # the same plant, named otherwise
     again = fly(second_controller, 6)
-    assert first.errors == again.errors and np.array_equal(first_controller.K, second_controller.K)
+    assert first.errors == again.errors and list(first_controller.K) == list(second_controller.K) == ["hover_abdomen"]
+    assert np.array_equal(first_controller.K["hover_abdomen"], second_controller.K["hover_abdomen"])
     e = first.errors
     assert first.status is None and e[3] < 0.0231 and all(b < a for a, b in zip(e, e[1:])), e
 

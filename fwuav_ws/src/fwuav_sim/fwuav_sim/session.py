@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule
+from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGETS, DeltaSchedule, FlappingKinematics
 from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
@@ -266,16 +266,21 @@ class Session:
     def period_start_s(self) -> float:
         return self.period_index * self.T_s
 
-    def fly_period(self, knots: np.ndarray | None) -> PeriodSamples:
-        """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0)."""
+    def fly_period(self, knots: np.ndarray | None, kinematics: FlappingKinematics | None = None) -> PeriodSamples:
+        """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0), on the
+        scenario's base kinematics or ``kinematics`` (a path's orbit for this period: it must flap with the
+        scenario's period, ParameterError otherwise)."""
         sc, S = self.scenario, self.settings.substeps_per_period
         t0 = self.period_start_s
+        kin = sc.kinematics if kinematics is None else kinematics
+        if kinematics is not None and float(kinematics.T) != float(sc.kinematics.T):
+            raise ParameterError(f"kinematics: flap at f = {1.0 / float(kinematics.T):.9g} Hz, the simulator's period "
+                                 f"is {float(sc.kinematics.T):.9g} s (f = {1.0 / float(sc.kinematics.T):.9g} Hz)")
         delta = None
         if knots is not None:
             delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=self.T_s / (knots.shape[1] - 1),
                                   sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
-        traj = simulate(sc.model, sc.kinematics, self.state, 1, S, delta=delta, t0_s=t0,
-                        envelope=sc.envelope, diagnostics=True)
+        traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True)
         rows = traj.rows_of(0)
         out = PeriodSamples(self.period_index, traj.t[0], rows, {k: v[0] for k, v in traj.diagnostics.items()},
                             int(traj.n_valid[0]), traj.status[0])

@@ -13,8 +13,8 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
-from functools import cached_property
+from dataclasses import dataclass, replace
+from functools import cached_property, lru_cache
 from typing import NamedTuple
 
 import numpy as np
@@ -127,21 +127,24 @@ class ControlSetup:
         """(3,) where the reference orbit's period ``period`` starts, relative to its first [m]: p v T."""
         return period * self.displacement_m
 
-    def relative(self, period: int, state: BodyState) -> BodyState:
+    def relative(self, period: int, state: BodyState, reference: "Reference | None" = None) -> BodyState:
         """``state`` at the boundary of ``period`` in the frame of that period's reference: its position less
-        origin_m(period). The flight is the same from there (nothing depends on where the vehicle is), so a
-        controller of the hover orbit tracks a moving orbit as it tracks hover."""
-        return state._replace(x=state.x - self.origin_m(period)) if np.any(self.displacement_m) else state
+        where the reference's period starts (``reference.origin_m``; without one, this setup's orbit at
+        origin_m(period)). The flight is the same from there (nothing depends on where the vehicle is), so a
+        controller of the hover orbit tracks a moving orbit, or a path, as it tracks hover."""
+        origin = reference.origin_m if reference is not None else self.origin_m(period)
+        return state._replace(x=state.x - origin) if np.any(origin) else state
 
-    def boundary(self, period: int, t_s: float, state: BodyState) -> "Boundary":
-        """The Boundary a controller is given at the start of ``period`` (its state relative to that
-        period's reference, ``relative``)."""
-        rel = self.relative(period, state)
-        return Boundary(period, float(t_s), rel, rel.to_vector()[0] - self.X_ref[0])
+    def boundary(self, period: int, t_s: float, state: BodyState, reference: "Reference | None" = None) -> "Boundary":
+        """The Boundary a controller is given at the start of ``period``: its state relative to that
+        period's reference (``relative``), the error against it, and the reference (None: this setup's)."""
+        rel = self.relative(period, state, reference)
+        X_d = setup_for(self, reference.orbit).X_ref[0] if reference is not None else self.X_ref[0]
+        return Boundary(period, float(t_s), rel, rel.to_vector()[0] - X_d, reference)
 
-    def weighted_error(self, state: BodyState, period: int = 0) -> float:
+    def weighted_error(self, state: BodyState, period: int = 0, reference: "Reference | None" = None) -> float:
         """||W_x o (X - X_d)|| of the boundary state of ``period`` (batch 1): the paper's figure of merit."""
-        return float(np.linalg.norm(W_X * (self.relative(period, state).to_vector() - self.X_ref[0]), axis=-1)[0])
+        return float(np.linalg.norm(W_X * self.boundary(period, 0.0, state, reference).error[None], axis=-1)[0])
 
     def predict_boundary(self, state: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
         """The next boundary state after one period flown from ``state`` with ``knots`` (6, n_s + 1)
@@ -167,20 +170,38 @@ class ControlSetup:
         return knots
 
 
+class Reference(NamedTuple):
+    """What one period flies and tracks (a path's period, docs/maneuvers.md): the orbit (a shipped name or
+    an orbit file: its kinematics are the period's base kinematics, its states X_d) and where its period
+    starts, origin_m (3,) [m, NED]."""
+
+    orbit: str
+    origin_m: np.ndarray
+
+
+@lru_cache(maxsize=256)
+def setup_for(setup: ControlSetup, orbit: str) -> ControlSetup:
+    """``setup`` with ``orbit`` as its reference (the same plant timing), one per orbit and process."""
+    return setup if orbit == setup.reference else replace(setup, reference=orbit)
+
+
 class Boundary(NamedTuple):
     """What a controller sees at the start of a period.
 
     period: the index of the period about to be flown; t_s: its start (simulation time) [s];
     state: the measured body state (batch 1), its position relative to where the reference's period starts
-    (the same as measured for a hover orbit; less p v T for an orbit of mean velocity v,
-    ControlSetup.relative); error: X - X_d, the 18-vector error against the reference at the boundary
-    (docs/model.md §1: x, R column-major, x_dot, Omega).
+    (the same as measured for a hover orbit; less p v T for an orbit of mean velocity v, less the period's
+    origin on a path: ControlSetup.relative); error: X - X_d, the 18-vector error against the reference
+    at the boundary (docs/model.md §1: x, R column-major, x_dot, Omega); reference: the period's
+    Reference on a path (its orbit's base kinematics are what the period flies), None when the period
+    flies and tracks the controller's own setup's orbit (Controller.setup_of gives the setup either way).
     """
 
     period: int
     t_s: float
     state: BodyState
     error: np.ndarray
+    reference: Reference | None = None
 
 
 class Command(NamedTuple):
@@ -210,6 +231,11 @@ class Controller(ABC):
     def reset(self) -> None:
         """Forget what was kept between periods, before a new flight (default: nothing kept)."""
 
+    def setup_of(self, boundary: Boundary) -> ControlSetup:
+        """The setup of the orbit this boundary's period tracks: the boundary's reference on a path, else
+        this controller's own (the same plant timing; setup_for caches one per orbit)."""
+        return self.setup if boundary.reference is None else setup_for(self.setup, boundary.reference.orbit)
+
 
 class OpenLoop(Controller):
     """Delta = 0 every period: the hover kinematics as they are."""
@@ -227,22 +253,35 @@ class MpcController(Controller):
                  formulation: str | None = None, horizon_periods: int = 2,
                  delta_bound_rad: float | None = None) -> None:
         super().__init__(setup)
-        self.problem = problem_from(setup.orbit, n_s=setup.n_s, substeps_per_period=setup.substeps_per_period,
-                                    horizon_periods=horizon_periods, weighting=weighting,
-                                    formulation=formulation or FORMULATION_OF[setup.sixth_control],
-                                    delta_bound_rad=delta_bound_rad, delta_rates=setup.rates)
-        if self.problem.sixth != setup.sixth_control:
-            raise ParameterError(f"formulation: {self.problem.formulation} puts the sixth control on "
-                                 f"{self.problem.sixth}, the simulator on {setup.sixth_control}")
-        self.solver = MpcSolver(self.problem, options)
+        self._problem = dict(options=options, weighting=weighting,
+                             formulation=formulation or FORMULATION_OF[setup.sixth_control],
+                             horizon_periods=horizon_periods, delta_bound_rad=delta_bound_rad)
+        self._solvers: dict[str, MpcSolver] = {}
+        self.solver = self._solver(setup)
+        self.problem = self.solver.problem
         self.z: np.ndarray | None = None
+
+    def _solver(self, setup: ControlSetup) -> MpcSolver:
+        """The solver of the problem whose reference is ``setup``'s orbit, one per orbit."""
+        if setup.reference not in self._solvers:
+            kw = self._problem
+            problem = problem_from(setup.orbit, n_s=setup.n_s, substeps_per_period=setup.substeps_per_period,
+                                   horizon_periods=kw["horizon_periods"], weighting=kw["weighting"],
+                                   formulation=kw["formulation"], delta_bound_rad=kw["delta_bound_rad"],
+                                   delta_rates=setup.rates)
+            if problem.sixth != setup.sixth_control:
+                raise ParameterError(f"formulation: {problem.formulation} puts the sixth control on "
+                                     f"{problem.sixth}, the simulator on {setup.sixth_control}")
+            self._solvers[setup.reference] = MpcSolver(problem, kw["options"])
+        return self._solvers[setup.reference]
 
     def reset(self) -> None:
         self.z = None
 
     def compute(self, boundary: Boundary) -> Command:
+        solver = self._solver(self.setup_of(boundary))
         z_init = None if self.z is None else shifted(self.problem, self.z)
-        r = self.solver.solve(boundary.state, boundary.t_s, z_init)
+        r = solver.solve(boundary.state, boundary.t_s, z_init)
         self.z = r.z
         message = f"{r.message}; {r.jacobians} Jacobians, {r.rollouts} rollouts"
         horizon = f"horizon of {self.problem.horizon_periods} periods: {np.abs(r.z).max():.3f} rad"

@@ -183,6 +183,9 @@ class LearnedController(Controller):
         self.bound_rad = min(self.policy.bound_rad, setup.delta_bound_rad)
 
     def compute(self, boundary: Boundary) -> Command:
+        if self.setup_of(boundary) is not self.setup:  # a path's period on another orbit than the training's
+            raise ControllerError(f"learned: the policy flies its training reference {self.setup.reference} only, "
+                                  f"not {boundary.reference.orbit} (train one for it: ./fwuav train)")
         dx = tangent_error(self.setup, boundary.state)
         u = np.clip(unclipped(self.policy, dx)[0], -self.bound_rad, self.bound_rad)
         return Command(self.setup.knots_from_interior(u), message=f"learned policy, |dx| {np.linalg.norm(dx):.3g}")

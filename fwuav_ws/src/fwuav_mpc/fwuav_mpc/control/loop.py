@@ -8,10 +8,13 @@ import math
 import time
 from typing import NamedTuple
 
+import numpy as np
+
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
+from fwuav_sim.tracking import W_X
 
-from fwuav_mpc.control.controller import Boundary, Command, ControlSetup, compute_checked
+from fwuav_mpc.control.controller import Boundary, Command, ControlSetup, compute_checked, setup_for
 
 
 class Flight(NamedTuple):
@@ -45,21 +48,28 @@ def sim_settings(setup: ControlSetup) -> SimSettings:
 ON_ERROR = ("raise", "stop")
 
 
-def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_error: str = "raise") -> Flight:
+def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_error: str = "raise",
+        plan=None) -> Flight:
     """Fly ``periods`` periods from ``initial`` (a scenario or its name; its kinematics are the
     hover kinematics Delta acts on) under ``controller``, whose setup says how the plant runs.
 
     on_error: what an exception of the controller (or an invalid answer, ControllerError) does:
     "raise" passes it on; "stop" ends the flight there as a flight the controller lost
-    (``controller_failed``, the error in ``status``): a campaign's row, counted like any other."""
+    (``controller_failed``, the error in ``status``): a campaign's row, counted like any other.
+    plan: a path's references, ``plan(period) -> Reference`` (fwuav_sim.path): each period flies its
+    reference orbit's base kinematics and the controller is told it (Boundary.reference); the errors are
+    against it. None: every period flies the scenario's kinematics and tracks the setup's orbit."""
     if on_error not in ON_ERROR:
         raise ValueError(f"on_error: must be one of {', '.join(ON_ERROR)}, got {on_error!r}")
     setup: ControlSetup = controller.setup
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, sim_settings(setup))
-    errors, commands, compute_s, status, boundaries = [setup.weighted_error(session.state, 0)], [], [], None, []
+    reference = (lambda p: None) if plan is None else plan  # noqa: E731
+    first = setup.boundary(0, session.period_start_s, session.state, reference(0))
+    errors, commands, compute_s, status, boundaries = [_weighted(first)], [], [], None, []
     for _ in range(periods):
-        boundary = setup.boundary(session.period_index, session.period_start_s, session.state)
+        boundary = setup.boundary(session.period_index, session.period_start_s, session.state,
+                                  reference(session.period_index))
         boundaries.append(boundary)
         t0 = time.perf_counter()
         try:
@@ -71,9 +81,16 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
             return Flight(errors, commands, compute_s, status, boundaries[:-1], controller_failed=True)
         compute_s.append(time.perf_counter() - t0)
         commands.append(command)
-        out = session.fly_period(command.delta)
+        kinematics = None if boundary.reference is None else setup_for(setup, boundary.reference.orbit).orbit.kinematics
+        out = session.fly_period(command.delta, kinematics)
         if out.status is not None:
             status = f"period {out.period_index}: {out.status}"
             break
-        errors.append(setup.weighted_error(session.state, session.period_index))
+        p = session.period_index
+        errors.append(_weighted(setup.boundary(p, session.period_start_s, session.state, reference(p))))
     return Flight(errors, commands, compute_s, status, boundaries)
+
+
+def _weighted(boundary: Boundary) -> float:
+    """||W_x o (X - X_d)|| of a boundary against its period's reference (docs/model.md §8)."""
+    return float(np.linalg.norm(W_X * boundary.error[None], axis=-1)[0])  # as ControlSetup.weighted_error

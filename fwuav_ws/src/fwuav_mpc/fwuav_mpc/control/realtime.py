@@ -214,10 +214,15 @@ class RealTimeMpc(Controller):
         super().__init__(setup)
         self.options = options or RealTimeOptions(**fields)
         self.problem = boundary_problem(setup, self.options)
+        self._problems = {setup.reference: self.problem}  # one per orbit tracked (a path's)
 
     def compute(self, boundary: Boundary) -> Command:
-        s = solve(self.problem, self.options, boundary.state, boundary.t_s)
-        u = self.problem.u_of(s.c[None])[0]
-        e = float(np.linalg.norm(self.problem.W * s.e))
+        setup = self.setup_of(boundary)
+        if setup.reference not in self._problems:
+            self._problems[setup.reference] = boundary_problem(setup, self.options)
+        problem = self._problems[setup.reference]
+        s = solve(problem, self.options, boundary.state, boundary.t_s)
+        u = problem.u_of(s.c[None])[0]
+        e = float(np.linalg.norm(problem.W * s.e))
         message = f"rt-mpc: {s.why}; {s.steps} steps, {s.rollouts} rollouts, predicted error {e:.4g}"
         return Command(self.setup.knots_from_interior(u), s.J, s.J_zero, s.steps, bool(np.isfinite(s.J)), message)

@@ -86,6 +86,7 @@ class HoverProblem:
     lower: dict = field(default_factory=dict)  #: overrides of the published bounds, by name
     upper: dict = field(default_factory=dict)
     velocity_mps: tuple = (0.0, 0.0, 0.0)  #: the orbit's mean velocity v [m/s, NED]: x(T) - x(0) = v T
+    fixed: dict = field(default_factory=dict)  #: variables held at a value, not decided (e.g. {"f": 11.7575})
     model: FlightModel = field(init=False, repr=False)
     names: tuple = field(init=False)
     lb: np.ndarray = field(init=False, repr=False)
@@ -102,7 +103,15 @@ class HoverProblem:
             raise ParameterError(f"velocity: the lateral component must be 0 (symmetric wings fly planar orbits, "
                                  f"docs/maneuvers.md), got {v[1]:g} m/s")
         object.__setattr__(self, "velocity_mps", v)
-        rows = [v for v in VARIABLES if not (self.abdomen == "fixed" and v[0] in FIXED_ABDOMEN_DROPS)]
+        known = {v[0] for v in VARIABLES}
+        for n, value in self.fixed.items():
+            lo, hi = next((lo, hi) for name, lo, hi in VARIABLES if name == n) if n in known else (0.0, 0.0)
+            if n not in known or (self.abdomen == "fixed" and n in FIXED_ABDOMEN_DROPS):
+                raise ParameterError(f"fixed: {n} is not a decision variable")
+            if not (np.isfinite(value) and lo <= value <= hi):
+                raise ParameterError(f"fixed: {n} = {value!r} is outside its bounds [{lo:g}, {hi:g}]")
+        rows = [v for v in VARIABLES if not (self.abdomen == "fixed" and v[0] in FIXED_ABDOMEN_DROPS)
+                and v[0] not in self.fixed]
         names = tuple(r[0] for r in rows)
         for given in (self.lower, self.upper):
             unknown = set(given) - set(names)
@@ -134,8 +143,10 @@ class HoverProblem:
 
 
 def _values(problem: HoverProblem, V: np.ndarray) -> dict[str, np.ndarray]:
-    """Columns of V (B, n) by name, with the fixed-abdomen variables filled in (0)."""
+    """Columns of V (B, n) by name, with the fixed-abdomen variables filled in (0) and the ``fixed`` ones."""
     d = {n: V[:, i] for i, n in enumerate(problem.names)}
+    for n, value in problem.fixed.items():
+        d[n] = np.full(V.shape[0], float(value))
     for n in FIXED_ABDOMEN_DROPS:
         d.setdefault(n, np.zeros(V.shape[0]))
     return d

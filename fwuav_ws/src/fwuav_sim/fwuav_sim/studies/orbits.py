@@ -20,7 +20,7 @@ from fwuav_sim.model.lie import expm_so3
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState, Envelope
-from fwuav_sim.studies.hover import HoverProblem, StartResult, solve_start, unpack
+from fwuav_sim.studies.hover import HoverProblem, StartResult, _values, solve_start, unpack
 from fwuav_sim.tracking import rotation_vector
 
 #: Central-difference step of the monodromy matrix in tangent coordinates (m, rad, m/s, rad/s).
@@ -182,7 +182,7 @@ def orbit_record(problem: HoverProblem, r: StartResult) -> dict:
 
 def family_row(problem: HoverProblem, r: StartResult, record: dict) -> dict:
     """One orbit of a family as the table and figure show it."""
-    d = dict(zip(problem.names, r.v))
+    d = {k: float(a[0]) for k, a in _values(problem, np.asarray(r.v)[None]).items()}
     return {"velocity_mps": list(problem.velocity_mps), "speed_mps": float(np.linalg.norm(problem.velocity_mps)),
             "J": r.J, "f_Hz": float(d["f"]), "beta_deg": float(np.degrees(d["beta"])),
             "theta_B_deg": float(np.degrees(d["theta_B"])), "power_W": record["power"]["mean_positive_W"],
@@ -236,13 +236,15 @@ def main(args) -> int:
         budget = Continuation(step=args.step, min_step=args.step / 8, max_iterations=args.max_iterations,
                               trust=args.trust)
         base = HoverProblem(variant=args.variant, abdomen=args.abdomen)
-        for v in targets:  # each refused in one line before any work (a lateral component, say)
-            replace(base, velocity_mps=v)
         name = args.start or HOVER[(args.variant, args.abdomen)]
         try:
             start = load_scenario(name)
         except ScenarioError as exc:
             raise ScenarioError(f"--from {exc}") from None
+        if args.frequency == "start":  # every orbit flies the start's period: a path switches between them
+            base = replace(base, fixed={"f": float(start.kinematics.f)})
+        for v in targets:  # each refused in one line before any work (a lateral component, say)
+            replace(base, velocity_mps=v)
         if start.model.aero.variant != base.variant:
             raise ScenarioError(f"--from {name}: a {start.model.aero.variant} orbit, not {base.variant}")
         x = vector_from(base, start)
@@ -270,7 +272,8 @@ def main(args) -> int:
         print(f"  v = ({v}) m/s: J {r.J:.6f}, violation {r.violation:.1e}, {r.iterations} iterations, "
               f"{r.wall_s:.0f} s; {'genuine' if r.orbit else 'not genuine: ' + r.message}", flush=True)
 
-    print(f"fwuav orbit: {len(targets)} orbit(s), variant {base.variant}, abdomen {base.abdomen}, from {name} "
+    print(f"fwuav orbit: {len(targets)} orbit(s), variant {base.variant}, abdomen {base.abdomen}, frequency "
+          f"{'fixed at the start orbit' + chr(39) + 's ' + format(base.fixed['f'], '.6g') + ' Hz' if base.fixed else 'free'}, from {name} "
           f"(v = {', '.join(f'{c:g}' for c in here)} m/s); steps of at most {budget.step:g} m/s (halved down to "
           f"{budget.min_step:g}), <= {budget.max_iterations} SQP iterations each, within {budget.trust:g} of each "
           f"variable's range of the orbit before", flush=True)
@@ -296,7 +299,8 @@ def main(args) -> int:
                 r = solve_start(problem, x, 0, max_iterations=1)
             record = orbit_record(problem, r)
             doc = orbit_document(problem, r, {"continuation_from": name, "steps": len(steps),
-                                              "step_mps": budget.step})
+                                              "step_mps": budget.step, "trust": budget.trust,
+                                              "fixed": dict(base.fixed)})
             if any(v):
                 doc = {**doc, "mean_velocity": list(v)}
             doc["orbit"].update(record)

@@ -42,6 +42,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "down to a step of 1/8 of this)")
     parser.add_argument("--max-iterations", type=count(1, 100_000), default=300,
                         help="SQP iterations per continuation step (default 300)")
+    parser.add_argument("--frequency", choices=["free", "start"], default="free",
+                        help="free: f is decided as the paper's problem decides it (default); start: every orbit "
+                             "flaps at the start orbit's frequency, so that a path can switch between them period "
+                             "by period (the shipped family: docs/maneuvers.md)")
     parser.add_argument("--trust", type=ranged(float, 0.0, 1.0, lo_open=True), default=0.1,
                         help="each step searches within this fraction of every variable's range of the orbit before "
                              "it, so the family follows one branch (default 0.1; 1: the whole published box)")
