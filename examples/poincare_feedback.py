@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fwuav_mpc.control.controller import Command, Controller, ControlSetup
+from fwuav_mpc.control.controller import Command, Controller, ControlSetup, setup_for
 from fwuav_mpc.control.poincare import cached_jacobians, least_squares_gain, tangent_error
 
 
@@ -23,12 +23,19 @@ class PoincareFeedback(Controller):
         super().__init__(setup)
         self.lam, self.bound_rad, self.K = lam, min(bound_rad, setup.delta_bound_rad), {}
 
+    def gain(self, setup: ControlSetup) -> np.ndarray:  # one per orbit, from its map's Jacobians
+        if setup.reference not in self.K:
+            self.K[setup.reference] = least_squares_gain(*cached_jacobians(setup), self.lam)
+        return self.K[setup.reference]
+
+    def prepare(self, orbits) -> None:  # before a path: every orbit's gain
+        for orbit in orbits:
+            self.gain(setup_for(self.setup, orbit))
+
     def compute(self, boundary) -> Command:
         setup = self.setup_of(boundary)  # the orbit this period tracks (on a path, the boundary names it)
-        if setup.reference not in self.K:  # one gain per orbit, from its map's Jacobians
-            self.K[setup.reference] = least_squares_gain(*cached_jacobians(setup), self.lam)
         dx = tangent_error(setup, boundary.state)[0]
-        u = np.clip(-self.K[setup.reference] @ dx, -self.bound_rad, self.bound_rad)
+        u = np.clip(-self.gain(setup) @ dx, -self.bound_rad, self.bound_rad)
         return Command(self.setup.knots_from_interior(u), message=f"linear Poincare feedback, |dx| {np.linalg.norm(dx):.3g}")
 
 

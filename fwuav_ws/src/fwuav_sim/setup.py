@@ -12,6 +12,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/scenarios", glob("scenarios/*.yaml")),
+        ("share/" + package_name + "/scenarios/family", glob("scenarios/family/*.yaml")),
         ("share/" + package_name + "/config", glob("config/*.yaml")),  # one params file per node
     ],
     package_data={package_name: ["config/*.json"]},

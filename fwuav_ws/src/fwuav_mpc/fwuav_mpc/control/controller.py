@@ -23,6 +23,7 @@ from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, SIXTH_CONTROL_TARGE
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
+from fwuav_sim.path import Reference
 from fwuav_sim.scenario import REFERENCE, Scenario, load_scenario, with_variant
 from fwuav_sim.tracking import W_X, reference_rows
 
@@ -146,12 +147,14 @@ class ControlSetup:
         """||W_x o (X - X_d)|| of the boundary state of ``period`` (batch 1): the paper's figure of merit."""
         return float(np.linalg.norm(W_X * self.boundary(period, 0.0, state, reference).error[None], axis=-1)[0])
 
-    def predict_boundary(self, state: BodyState, t0_s: float, knots: np.ndarray) -> BodyState:
+    def predict_boundary(self, state: BodyState, t0_s: float, knots: np.ndarray,
+                         reference: "Reference | None" = None) -> BodyState:
         """The next boundary state after one period flown from ``state`` with ``knots`` (6, n_s + 1)
-        by the plant model (the reference's model, these substeps and sixth control); ParameterError
-        if the flight leaves the envelope. What a controller one period ahead starts from."""
+        by the plant model (the reference's model and kinematics, or ``reference``'s orbit's on a path;
+        these substeps and sixth control); ParameterError if the flight leaves the envelope. What a
+        controller one period ahead starts from."""
         delta = self.schedule(np.asarray(knots, dtype=float)[None], t0_s)
-        orbit = self.orbit
+        orbit = self.orbit if reference is None else setup_for(self, reference.orbit).orbit
         traj = simulate(orbit.model, orbit.kinematics, state, 1, self.substeps_per_period, delta=delta,
                         t0_s=t0_s, envelope=orbit.envelope)
         if traj.status[0] is not None:
@@ -168,15 +171,6 @@ class ControlSetup:
         knots = self.zero_knots()
         knots[:, 1:-1] = np.asarray(u, dtype=float).reshape(N_DELTA, self.n_s - 1)
         return knots
-
-
-class Reference(NamedTuple):
-    """What one period flies and tracks (a path's period, docs/maneuvers.md): the orbit (a shipped name or
-    an orbit file: its kinematics are the period's base kinematics, its states X_d) and where its period
-    starts, origin_m (3,) [m, NED]."""
-
-    orbit: str
-    origin_m: np.ndarray
 
 
 @lru_cache(maxsize=256)
@@ -231,6 +225,10 @@ class Controller(ABC):
     def reset(self) -> None:
         """Forget what was kept between periods, before a new flight (default: nothing kept)."""
 
+    def prepare(self, orbits: list[str]) -> None:
+        """Before a path flies: build what the controller keeps per orbit for every orbit it will track
+        (so that the first period on each costs no more than the others; default: nothing)."""
+
     def setup_of(self, boundary: Boundary) -> ControlSetup:
         """The setup of the orbit this boundary's period tracks: the boundary's reference on a path, else
         this controller's own (the same plant timing; setup_for caches one per orbit)."""
@@ -277,6 +275,10 @@ class MpcController(Controller):
 
     def reset(self) -> None:
         self.z = None
+
+    def prepare(self, orbits: list[str]) -> None:
+        for orbit in orbits:
+            self._solver(setup_for(self.setup, orbit))
 
     def compute(self, boundary: Boundary) -> Command:
         solver = self._solver(self.setup_of(boundary))

@@ -28,6 +28,8 @@ class Flight(NamedTuple):
     status: str | None
     boundaries: list[Boundary]
     controller_failed: bool = False  #: the flight stopped because the controller raised (fly's on_error "stop")
+    x_m: np.ndarray | None = None  #: (N, 3) position [m, NED] of every substep flown, row p S boundary p
+
 
     @property
     def periods_flown(self) -> int:
@@ -56,17 +58,20 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
     on_error: what an exception of the controller (or an invalid answer, ControllerError) does:
     "raise" passes it on; "stop" ends the flight there as a flight the controller lost
     (``controller_failed``, the error in ``status``): a campaign's row, counted like any other.
-    plan: a path's references, ``plan(period) -> Reference`` (fwuav_sim.path): each period flies its
-    reference orbit's base kinematics and the controller is told it (Boundary.reference); the errors are
-    against it. None: every period flies the scenario's kinematics and tracks the setup's orbit."""
+    plan: a path's Plan (fwuav_sim.path): each period flies its reference orbit's base kinematics and the
+    controller is told it (Boundary.reference); the errors are against it. None: every period flies the
+    scenario's kinematics and tracks the setup's orbit."""
     if on_error not in ON_ERROR:
         raise ValueError(f"on_error: must be one of {', '.join(ON_ERROR)}, got {on_error!r}")
     setup: ControlSetup = controller.setup
     scenario = load_scenario(initial) if isinstance(initial, str) else initial
     session = Session(scenario, sim_settings(setup))
-    reference = (lambda p: None) if plan is None else plan  # noqa: E731
+    reference = (lambda p: None) if plan is None else plan.at  # noqa: E731
+    if plan is not None:
+        controller.prepare(plan.orbits())
     first = setup.boundary(0, session.period_start_s, session.state, reference(0))
     errors, commands, compute_s, status, boundaries = [_weighted(first)], [], [], None, []
+    x_rows = [session.state.x]  # boundary 0, then rows 1..S of every period
     for _ in range(periods):
         boundary = setup.boundary(session.period_index, session.period_start_s, session.state,
                                   reference(session.period_index))
@@ -78,17 +83,19 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
             if on_error == "raise":
                 raise
             status = f"period {session.period_index}: the controller raised {type(exc).__name__}: {exc}"
-            return Flight(errors, commands, compute_s, status, boundaries[:-1], controller_failed=True)
+            return Flight(errors, commands, compute_s, status, boundaries[:-1], controller_failed=True,
+                          x_m=np.concatenate(x_rows))
         compute_s.append(time.perf_counter() - t0)
         commands.append(command)
         kinematics = None if boundary.reference is None else setup_for(setup, boundary.reference.orbit).orbit.kinematics
         out = session.fly_period(command.delta, kinematics)
+        x_rows.append(out.state.x[1:out.n_valid])
         if out.status is not None:
             status = f"period {out.period_index}: {out.status}"
             break
         p = session.period_index
         errors.append(_weighted(setup.boundary(p, session.period_start_s, session.state, reference(p))))
-    return Flight(errors, commands, compute_s, status, boundaries)
+    return Flight(errors, commands, compute_s, status, boundaries, x_m=np.concatenate(x_rows))
 
 
 def _weighted(boundary: Boundary) -> float:

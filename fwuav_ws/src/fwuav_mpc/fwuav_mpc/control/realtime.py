@@ -44,7 +44,7 @@ from fwuav_sim.model.kinematics import N_DELTA
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 
-from fwuav_mpc.control.controller import Boundary, Command, Controller, ControlSetup
+from fwuav_mpc.control.controller import Boundary, Command, Controller, ControlSetup, setup_for
 from fwuav_mpc.control.poincare import (TANGENT_WEIGHTS, cached_jacobians, least_squares_gain, next_boundary,
                                         tangent_error)
 from fwuav_mpc.control.solver import broyden
@@ -216,11 +216,17 @@ class RealTimeMpc(Controller):
         self.problem = boundary_problem(setup, self.options)
         self._problems = {setup.reference: self.problem}  # one per orbit tracked (a path's)
 
-    def compute(self, boundary: Boundary) -> Command:
-        setup = self.setup_of(boundary)
+    def _problem(self, setup: ControlSetup) -> BoundaryProblem:
         if setup.reference not in self._problems:
             self._problems[setup.reference] = boundary_problem(setup, self.options)
-        problem = self._problems[setup.reference]
+        return self._problems[setup.reference]
+
+    def prepare(self, orbits: list[str]) -> None:
+        for orbit in orbits:
+            self._problem(setup_for(self.setup, orbit))
+
+    def compute(self, boundary: Boundary) -> Command:
+        problem = self._problem(self.setup_of(boundary))
         s = solve(problem, self.options, boundary.state, boundary.t_s)
         u = problem.u_of(s.c[None])[0]
         e = float(np.linalg.norm(problem.W * s.e))

@@ -48,11 +48,13 @@ class AnswerSchedule:
     """The node calls ``on_boundary`` for every boundary state it receives, then solves each ``jobs()``
     item and reports the command it sent with ``sent(period, knots)`` before taking the next."""
 
-    def __init__(self, setup: ControlSetup, periods: int = 0, ahead: int = 0) -> None:
-        """ahead: periods ahead, 0 lock-step (True counts as 1)."""
+    def __init__(self, setup: ControlSetup, periods: int = 0, ahead: int = 0, reference=None) -> None:
+        """ahead: periods ahead, 0 lock-step (True counts as 1); reference: a path's ``reference(period)
+        -> Reference | None``, whose orbit each period's prediction flies (None: the setup's orbit)."""
         if not (isinstance(ahead, (bool, int)) and 0 <= int(ahead) <= MAX_AHEAD):
             raise ParameterError(f"ahead: must be an integer in [0, {MAX_AHEAD}], got {ahead!r}")
         self.setup, self.periods, self.ahead = setup, periods, int(ahead)
+        self.reference = reference or (lambda period: None)
         self.commands: dict[int, np.ndarray] = {}  # period -> knots (6, N_s + 1) sent
         self.pending: list[tuple[int, float, BodyState]] = []
         self.previous: tuple[int, float, BodyState] | None = None  # the last measured boundary
@@ -82,6 +84,10 @@ class AnswerSchedule:
         return (self.periods > 0 and all(p in self.commands for p in range(self.periods))
                 and self.previous is not None and self.previous[0] >= self.periods)
 
+    def next_unanswered(self) -> int:
+        """The first period no command was sent for (where a new path can start)."""
+        return max(self.commands, default=-1) + 1
+
     def sent(self, period: int, knots: np.ndarray) -> None:
         self.commands[period] = np.asarray(knots, dtype=float)
 
@@ -104,7 +110,7 @@ class AnswerSchedule:
         T = self.setup.T_s
         try:
             for k in range(period, target):
-                state = self.setup.predict_boundary(state, t0_s + (k - period) * T, self._flown(k))
+                state = self.setup.predict_boundary(state, t0_s + (k - period) * T, self._flown(k), self.reference(k))
         except ParameterError as exc:
             return Job(target, t0_s + (target - period) * T, None, str(exc))
         return Job(target, t0_s + (target - period) * T, state)
@@ -116,6 +122,6 @@ class AnswerSchedule:
             return None
         prev, t0_s, state = self.previous
         try:
-            return self.setup.predict_boundary(state, t0_s, self._flown(prev))
+            return self.setup.predict_boundary(state, t0_s, self._flown(prev), self.reference(prev))
         except ParameterError:
             return None
