@@ -15,6 +15,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ControllerStatus.msg"
   "msg/TrackingError.msg"
   "msg/SimulatorInfo.msg"
+  "srv/SetPath.srv"
   DEPENDENCIES std_msgs geometry_msgs builtin_interfaces
 )
 

@@ -23,3 +23,9 @@ float64[] knot_times_s
 float64[] delta
 # Cost J of the whole prediction horizon for the solution this command is the first period of [-].
 float64 horizon_cost
+# The orbit this period flies and tracks (a path's period, docs/maneuvers.md): a shipped orbit name or an
+# orbit file the simulator can read; its kinematics are the base the Delta modify, and its X_d, with its
+# period starting at reference_origin [m, NED], is what the tracking error measures against. Empty: the
+# simulator's own scenario kinematics and reference orbit (hover, as before paths).
+string reference
+geometry_msgs/Point reference_origin

@@ -4,7 +4,8 @@ Import the JSON in Foxglove (Layouts > Import from file) with the bag open. Pane
 JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globalVariables`` ...):
 
 - 3D: the butterfly (``/fwuav/markers``, a MarkerArray per period) in the inertial frame
-  ``fwuav_ned``, with a grid in that frame;
+  ``fwuav_ned``, with a grid in that frame, and a path's reference track (``/fwuav/path``,
+  nav_msgs/Path) in a bag that has one (docs/maneuvers.md);
 - Plot: position error x - x_d [m] in ``fwuav_ned`` against the MPC's reference orbit
   (``/fwuav/tracking_error.position_error``, published by the simulator for every sample);
 - Plot: attitude error log(R_d^T R) [rad] as roll, pitch, yaw (``/fwuav/tracking_error.attitude_error``)
@@ -40,8 +41,9 @@ def _plot(title: str, series: list[dict], y_label: str, **extra) -> dict:
             "xAxisVal": "timestamp", "yAxisLabel": y_label, "sidebarDimension": 240, **extra}
 
 
-def layout(knots: int = DEFAULT_KNOTS) -> dict:
-    """The layout document; ``knots`` = N_s + 1 values per Delta parameter in a command."""
+def layout(knots: int = DEFAULT_KNOTS, path: bool = False) -> dict:
+    """The layout document; ``knots`` = N_s + 1 values per Delta parameter in a command; ``path``: the 3D
+    panel draws /fwuav/path too."""
     three_d = {
         "foxglovePanelTitle": "butterfly in fwuav_ned (NED: +z is down)",
         "followTf": INERTIAL_FRAME, "followMode": "follow-position",
@@ -50,7 +52,9 @@ def layout(knots: int = DEFAULT_KNOTS) -> dict:
                         "target": [0, 0, 0], "targetOffset": [0, 0, 0], "targetOrientation": [0, 0, 0, 1],
                         "fovy": 45, "near": 0.001, "far": 100},
         "transforms": {},
-        "topics": {topic("markers"): {"visible": True}},
+        "topics": {topic("markers"): {"visible": True},
+                   **({topic("path"): {"visible": True, "lineWidth": 0.004, "gradient": ["#f5774d", "#f5774d"]}}
+                      if path else {})},
         "layers": {"grid": {"layerId": "foxglove.Grid", "instanceId": "grid", "label": "Grid", "visible": True,
                             "frameId": INERTIAL_FRAME, "size": 0.5, "divisions": 10, "lineWidth": 1,
                             "color": "#248eff", "position": [0, 0, 0], "rotation": [0, 0, 0]}},
@@ -95,8 +99,16 @@ def knots_in_bag(bag: str | Path) -> int:
     return DEFAULT_KNOTS
 
 
+def has_path(bag: str | Path) -> bool:
+    """Whether a bag holds a path's reference track (/fwuav/path)."""
+    from fwuav_sim.bag import decoded
+
+    return any(True for _ in decoded(bag, {topic("path")}))
+
+
 def write_layout(bag: str | Path, path: str | Path) -> Path:
-    """Write the layout for a bag (its command size sets the Delta slices) to ``path``."""
+    """Write the layout for a bag (its command size sets the Delta slices; a path's track if it has one)
+    to ``path``."""
     path = Path(path)
-    path.write_text(json.dumps(layout(knots_in_bag(bag)), indent=1) + "\n")
+    path.write_text(json.dumps(layout(knots_in_bag(bag), has_path(bag)), indent=1) + "\n")
     return path

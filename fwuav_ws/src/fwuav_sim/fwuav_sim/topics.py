@@ -42,7 +42,10 @@ TOPICS: dict[str, Topic] = {
     "tracking_error": Topic("fwuav/tracking_error", "fwuav_msgs/msg/TrackingError"),
     "clock": Topic("/clock", "rosgraph_msgs/msg/Clock"),
     "simulator_info": Topic("fwuav/simulator_info", "fwuav_msgs/msg/SimulatorInfo"),
+    "path": Topic("fwuav/path", "nav_msgs/msg/Path"),  # a path's reference track (the controller node's plan)
 }
+#: The controller node's service for a new path (fwuav_msgs/srv/SetPath, docs/maneuvers.md).
+SET_PATH_SERVICE = "fwuav/set_path"
 INERTIAL_FRAME = "fwuav_ned"  #: north-east-down inertial frame I
 BODY_FRAME = "fwuav_body"
 
@@ -52,7 +55,7 @@ LATCHED_QOS = Qos(reliable=True, transient_local=True, depth=1)
 #: (one boundary's answers: periods 0 .. N at the first one), and a reader keeping the last only would
 #: lose all but one of them.
 COMMAND_QOS = Qos(reliable=True, transient_local=True, depth=8)
-LATCHED = ("markers", "command", "controller_status", "simulator_info")
+LATCHED = ("markers", "command", "controller_status", "simulator_info", "path")
 QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for key in TOPICS}
 QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS)
 #: What the recorder records by default: every topic under these prefixes.

@@ -18,6 +18,11 @@ the boundary before and the command sent (``controller: boundary P is ... from i
 at the end of the status message): beyond PREDICTION_TOL the period before was not flown with its
 command (late, refused) or the simulator's model differs from the controller's setup. The simulator's contract on /fwuav/simulator_info is checked against
 this node's setup; a difference is reported in one line.
+
+Paths (docs/maneuvers.md): with ``path`` (a file) the node plans it at start; the service
+fwuav/set_path (fwuav_msgs/srv/SetPath) takes a new one while it runs. Each period's command then
+names its reference orbit and origin, each boundary is given to the controller against it, and the
+plan's reference track is on fwuav/path (nav_msgs/Path, latched).
 """
 from __future__ import annotations
 
@@ -30,12 +35,17 @@ import numpy as np
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 
+from fwuav_msgs.srv import SetPath
+
 from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.ros.runtime import Param
+from fwuav_sim.path import PathError, Plan, Reference, load_path, parse_path, plan_path
 from fwuav_sim.scenario import ScenarioError
+from fwuav_sim.topics import SET_PATH_SERVICE
+from fwuav_sim.studies.family import Family
 
 from fwuav_mpc.control.controller import Command, ControllerError, ControlSetup, compute_checked
 from fwuav_mpc.control.learned import plant_of
@@ -65,6 +75,9 @@ COMMON = [
           "command before its period starts; docs/model.md §8.3"),
     Param("ahead_periods", 1, "with ahead: answer this many periods ahead (2: a command has two periods of wall "
           "time, so one slow solve is still in time; the demo's free-running choice)", (1, MAX_AHEAD)),
+    Param("path", "", "a path file to fly from period 0 (docs/maneuvers.md: hover / to segments, NED metres relative "
+          "to the start); every orbit it needs must be in the family or the orbit cache (./fwuav demo --path computes "
+          "them first). Empty: hover the reference; a path can also be given later, service fwuav/set_path"),
     Param("kernel_threads", 0, "threads of the compiled flight model in this process; 0: numba's default (one per "
           "core); 1 leaves the other cores to the simulator and the recorder in a free-running loop", (0, 256)),
 ]
@@ -151,16 +164,72 @@ class ControllerNode(Node):
         except Exception as exc:
             raise ParameterError(f"controller: {self.spec}: compute raised {type(exc).__name__}: {exc}") from None
         self.label = "mpc" if self.spec == "mpc" else "controller"
-        self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead_periods"] if v["ahead"] else 0)
+        self.plan: Plan | None = None  # a path's references, one per period (None: hover the reference)
+        if v["path"]:
+            self.plan = self._plan(load_path(v["path"], self.setup.T_s), "path")
+        self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead_periods"] if v["ahead"] else 0,
+                                       self.reference)
         topic, msg_type = ros_io.TOPICS["boundary_state"]  # one message per period, not every substep
         self.create_subscription(msg_type, topic, self._on_boundary, ros_io.QOS["boundary_state"])
         topic, msg_type = ros_io.TOPICS["simulator_info"]
         self.create_subscription(msg_type, topic, self._on_info, ros_io.QOS["simulator_info"])
         self.pub = {key: self.create_publisher(ros_io.TOPICS[key][1], ros_io.TOPICS[key][0], ros_io.QOS[key])
-                    for key in ("command", "controller_status")}
+                    for key in ("command", "controller_status", "path")}
+        self.create_service(SetPath, SET_PATH_SERVICE, self._on_set_path)
+        if self.plan is not None:
+            self._publish_path()
         self.gaps: dict[int, float] = {}  #: period -> weighted distance of its boundary to its prediction
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
+
+    def _plan(self, spec, what: str, by_m=None, first_period: int = 0) -> Plan:
+        """The plan of a path (fwuav_sim.path.plan_path) on the family of this node's variant: orbits known
+        only (shipped or in the cache); PathError naming ``what`` and the entry otherwise."""
+        family = Family(self.setup.orbit.model.aero.variant, compute=False)
+        if self.setup.reference != family.hover:
+            raise PathError(f"{what}: a path starts from the hover orbit {family.hover}; the node's reference is "
+                            f"{self.setup.reference}")
+        try:
+            plan = plan_path(spec, family.hover, self.setup.T_s, family.orbit_for)
+        except PathError as exc:
+            raise PathError(f"{what}: {exc}") from None
+        if by_m is not None:
+            plan = plan.shifted(by_m, first_period)
+        self.controller.prepare(plan.orbits())
+        return plan
+
+    def reference(self, period: int) -> "Reference | None":
+        """The reference ``period`` flies and tracks: the path's (after its end: hover at its end point), or
+        None (the reference orbit: no path given)."""
+        return None if self.plan is None else self.plan.at(period)
+
+    def _publish_path(self) -> None:
+        """The plan's reference track on fwuav/path (latched): one pose per period start, and its end."""
+        origins = np.array([r.origin_m for r in self.plan.references] + [self.plan.end_m])
+        self.pub["path"].publish(ros_io.path_message(origins, 0.0))
+
+    def _on_set_path(self, request, response):
+        """fwuav/set_path: a new path (its text) from the next period not yet answered, starting where the
+        vehicle's reference holds then; refused while a leg is being flown or if the path is invalid."""
+        first = self.schedule.next_unanswered()
+        here = self.reference(first)
+        try:
+            if here is not None and here.orbit != self.plan.hover_orbit:
+                raise PathError(f"period {first} is on a leg of the current path (until period "
+                                f"{len(self.plan.references)}); give a new path once it hovers")
+            spec = parse_path(request.path, "path", self.setup.T_s)
+            plan = self._plan(spec, "path", np.zeros(3) if here is None else here.origin_m, first)
+        except PathError as exc:
+            response.accepted, response.message = False, str(exc)
+            print(f"{self.label}: path refused: {exc}", flush=True)
+            return response
+        self.plan = plan
+        self._publish_path()
+        response.accepted, response.first_period = True, first
+        response.periods = len(plan.references) - first
+        response.message = f"flying {len(spec.segments)} segments from period {first} ({response.periods} periods)"
+        print(f"{self.label}: path accepted: {response.message}", flush=True)
+        return response
 
     def _on_info(self, msg) -> None:
         """Compare the simulator's contract with this node's setup; one line per difference."""
@@ -195,7 +264,8 @@ class ControllerNode(Node):
         """The controller's checked answer, or Delta = 0 with the reason; and the wall time [s]."""
         t_start = time.perf_counter()
         try:
-            cmd = compute_checked(self.controller, self.setup.boundary(period, t0_s, state), self.spec)
+            cmd = compute_checked(self.controller, self.setup.boundary(period, t0_s, state, self.reference(period)),
+                                  self.spec)
         except Exception as exc:  # never leave the simulator without an answer
             cmd = Command(self.setup.zero_knots(), success=False,
                           message=f"controller error ({type(exc).__name__}: {exc}): sending Delta = 0")
@@ -217,7 +287,9 @@ class ControllerNode(Node):
         horizon = f" ({cmd.horizon})" if cmd.horizon else ""
         line = (f"period {period}: {cost}in {wall:.2f} s, {cmd.iterations} iterations, max|Delta| "
                 f"{np.abs(cmd.delta).max():.3f} rad applied{horizon}, {'ok' if cmd.success else 'FALLBACK'}: {why}")
-        return (ros_io.command_message(period, t0_s, T, cmd.delta, cmd.cost, t0_s),
+        ref = self.reference(period)
+        return (ros_io.command_message(period, t0_s, T, cmd.delta, cmd.cost, t0_s, *((ref.orbit, ref.origin_m) if ref
+                                                                                   else ())),
                 ros_io.status_message(period, t0_s, wall, cmd.iterations, cmd.cost, cmd.cost_at_zero, cmd.success,
                                       why), line)
 
@@ -252,7 +324,7 @@ class ControllerNode(Node):
 def main(argv: list[str] | None = None, name: str = "controller_node", node_name: str = "fwuav_controller",
          default_controller: str = DEFAULT) -> int:
     return node_runtime.run_node(argv, name, lambda: ControllerNode(node_name, default_controller),
-                                 (ScenarioError, ControllerError))
+                                 (ScenarioError, ControllerError, PathError))
 
 
 if __name__ == "__main__":

@@ -26,6 +26,7 @@ from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.outputs import OutputError, check_dir, finite
+from fwuav_sim.path import Plan, PathError, floor_failures, load_path, path_report, plan_path
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.scenario import REFERENCE, ScenarioError, load_scenario, resolve
@@ -51,17 +52,21 @@ def _domain() -> int | None:
     return None if os.environ.get("ROS_DOMAIN_ID") else own_domain("demo")
 
 
-def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with", reference: str | None = None) -> Path:
+def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with", reference: str | None = None,
+                  on_orbit: bool = False) -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
     the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3); with
     another ``reference`` than the variant's hover orbit (a forward orbit, say), its initial state moved
     by the paper's perturbation (the tangent offset of the paper's initial state from the hover orbit:
-    the same weighted error); written next to the results."""
+    the same weighted error); ``on_orbit``: from the orbit's own initial state (a path starts hovering on
+    it); written next to the results."""
     name = reference or REFERENCE[variant]
     doc = yaml.safe_load(resolve(name).read_text())
     doc.pop("orbit", None)
     doc.setdefault("model", {})["delta_rates"] = delta_rates
-    if name == REFERENCE[variant]:
+    if on_orbit:
+        what = f"the {name} orbit's own initial state"
+    elif name == REFERENCE[variant]:
         doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
         what = f"{INITIAL} initial state"
     else:
@@ -170,11 +175,11 @@ def commands_and_status(bag: Path) -> tuple[list, list]:
     return cmds, status
 
 
-def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: str) -> list[int]:
+def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: str, plan: Plan | None = None) -> list[int]:
     """The periods whose recorded flight (18-vectors X (N, 18), one per substep) is not the flight of
     their command: the command came too late (free-running) and the simulator flew Delta = 0. Each
     recorded period is flown again offline from its recorded boundary state with its recorded
-    command (docs/model.md §8.3)."""
+    command (docs/model.md §8.3), on its base kinematics (a path's orbit, with ``plan``)."""
     S, T = sc.substeps_per_period, float(sc.kinematics.T)
     by_period = {c.period_index: np.asarray(c.delta, dtype=float).reshape(6, -1) for c in cmds}
     late = []
@@ -187,7 +192,8 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
         knots = by_period[p]
         delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth,
                               rates=sc.delta_rates)
-        tr = simulate(sc.model, sc.kinematics, s0, 1, S, delta=delta, t0_s=p * T)
+        kin = sc.kinematics if plan is None else load_scenario(plan.at(p).orbit).kinematics
+        tr = simulate(sc.model, kin, s0, 1, S, delta=delta, t0_s=p * T)
         end = tr.state_at(S).to_vector()[0]
         if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
             late.append(p)
@@ -195,20 +201,27 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
 
 
 def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int, sim_rc: int,
-            late: list[int] = ()) -> tuple[bool, list[str]]:
+            late: list[int] = (), path: dict | None = None) -> tuple[bool, list[str]]:
     """Stabilised, and the reasons if not: the error at the last boundary exceeds the initial one,
     a boundary was not reached, a period got no command, flew without it (``late``) or fell back
-    to Delta = 0, or the simulator failed."""
+    to Delta = 0, or the simulator failed. A path (``path``: path_report's) is judged by its floors
+    (path.floor_failures) instead of the last error against the first (it starts on its orbit), and a
+    period fell back only where its status says the controller failed (Delta = 0 may be its answer)."""
     why = [f"{periods_text(late)}: {'its command' if len(late) == 1 else 'their commands'} arrived after the "
            f"period began (flown with Delta = 0)"] if late else []
     e0, eN = boundaries[0]["error_controlled"], boundaries[-1]["error_controlled"]
     if e0 is None or eN is None:
         why.append(f"period boundary {periods} not reached" if eN is None else "no initial state")
+    elif path is not None:
+        why += floor_failures(path)
     elif eN > e0:
         why.append(f"error at the last boundary {eN:.4f} exceeds the initial {e0:.4f}")
     answered = {c.period_index: c for c in cmds}
     missing = [p for p in range(periods) if p not in answered]
-    zero = [p for p in range(periods) if p in answered and not np.any(np.asarray(answered[p].delta))]
+    if path is None:  # hovering, Delta = 0 is the uncontrolled flight: a controller that sends it does nothing
+        zero = [p for p in range(periods) if p in answered and not np.any(np.asarray(answered[p].delta))]
+    else:  # on a path the orbit itself may need no correction: only the controller's own failures count
+        zero = sorted({v["period"] for v in solves if not v["success"]})
     if missing:
         why.append(f"{periods_text(missing)}: no command")
     if zero:
@@ -250,10 +263,25 @@ class Flight(NamedTuple):
     T: float
 
 
+def path_errors(X: np.ndarray, S: int, plan: Plan) -> np.ndarray:
+    """(N,) weighted errors of the 18-vectors X (N, 18), row p S + k substep k of period p, each against its
+    period's reference on a path (the orbit's row k moved to where its period starts), as the simulator's
+    TrackingError measures them."""
+    rows: dict[str, np.ndarray] = {}
+    out = np.empty(len(X))
+    for p in range((len(X) + S - 1) // S):
+        ref = plan.at(p)
+        if ref.orbit not in rows:
+            rows[ref.orbit] = reference_rows(load_scenario(ref.orbit), S)
+        sl = slice(p * S, min((p + 1) * S, len(X)))
+        out[sl] = tracking_error(X[sl], np.arange(sl.stop - sl.start), rows[ref.orbit], ref.origin_m).weighted
+    return out
+
+
 def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: str,
-            reference: str | None = None) -> Flight:
+            reference: str | None = None, plan: Plan | None = None) -> Flight:
     """The flight recorded in out/bag from ``scenario`` (the demo's and ``./fwuav bench --only realtime``'s),
-    against ``reference`` (default: the variant's hover orbit)."""
+    against ``reference`` (default: the variant's hover orbit), or against each period's on a path."""
     ctrl = load_series(out / "bag")
     sc = load_scenario(str(scenario))
     S = sc.substeps_per_period
@@ -266,8 +294,11 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     Xc = BodyState(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"]).to_vector()
     Xu = BodyState(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"]).to_vector()
     origin = lambda n: (np.arange(n) // S)[:, None] * orbit.displacement_m[None]  # noqa: E731 (p v T)
-    err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref, origin(len(Xc))).weighted  # the simulator's TrackingError
-    err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref, origin(len(Xu))).weighted
+    if plan is None:
+        err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref, origin(len(Xc))).weighted  # the simulator's TrackingError
+        err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref, origin(len(Xu))).weighted
+    else:
+        err_c, err_u = path_errors(Xc, S, plan), path_errors(Xu, S, plan)
     cmds, status = commands_and_status(out / "bag")
     boundaries = []
     for p in range(periods + 1):
@@ -288,7 +319,7 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
             if v[k] is None:
                 v[f"{k}_reason"] = f"not finite ({getattr(s, k)!r}): the prediction diverged or the solver failed"
         solves.append(v)
-    late = not_flown_as_commanded(sc, Xc, cmds, periods, SIXTH_CONTROL[formulation])
+    late = not_flown_as_commanded(sc, Xc, cmds, periods, SIXTH_CONTROL[formulation], plan)
     return Flight(ctrl, free_rows, free.status[0], X_ref, err_c, err_u, cmds, boundaries, solves, late, S, T)
 
 
@@ -312,8 +343,24 @@ MPC_ONLY = (("--max-iterations", "max_iterations"), ("--max-jacobians", "max_jac
             ("--seed", "seed"))
 
 
+def plan_of(path_file: str, variant: str) -> tuple:
+    """The path file read and planned on the variant's family (PathError in one line, naming the entry):
+    every orbit the plan flies is found before anything starts, computed into the orbit cache if it is not
+    there yet (docs/maneuvers.md). Returns (spec, plan)."""
+    from fwuav_sim.studies.family import Family
+
+    family = Family(variant, compute=True, report=lambda line: print(f"fwuav demo: {line}", flush=True))
+    spec = load_path(path_file, family.T_s)
+    return spec, plan_path(spec, family.hover, family.T_s, family.orbit_for)
+
+
 def main(args) -> int:
-    periods = int(args.periods)
+    path_file = getattr(args, "path", None)
+    if path_file and (getattr(args, "reference", None) or args.periods is not None):
+        print(f"fwuav demo: --path: a path starts on the hover orbit and takes the periods its segments need "
+              f"(without {'--reference' if getattr(args, 'reference', None) else '--periods'})", file=sys.stderr)
+        return 2
+    periods = int(args.periods if args.periods is not None else 3)
     stamp = datetime.now(timezone.utc).strftime("%Y%m%d-%H%M%S")
     out = Path(args.output or Path.cwd() / "runs" / stamp)
     formulation = getattr(args, "formulation", None) or "paper"
@@ -344,10 +391,18 @@ def main(args) -> int:
     except ControllerError as exc:
         print(f"fwuav demo: --controller {exc}", file=sys.stderr)
         return 2
+    path = None
+    if path_file:
+        try:
+            path = (str(Path(path_file).expanduser().resolve()), *plan_of(path_file, args.variant))
+        except PathError as exc:
+            print(f"fwuav demo: --path {exc}", file=sys.stderr)
+            return 2
+        periods = len(path[2].references)
     out.mkdir(parents=True, exist_ok=True)
     phase = ["flying"]  # where an interrupt lands: flying, analysing (the nodes are stopped by then)
     try:
-        return _run(args, out, periods, controller, policy, phase, reference)
+        return _run(args, out, periods, controller, policy, phase, reference, path)
     except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
         return interrupted(out, periods, phase[0])
     except NodesEnded as exc:
@@ -374,15 +429,17 @@ def check_reference(reference: str | None, variant: str) -> str | None:
 
 
 def _run(args, out: Path, periods: int, controller: str, policy: str | None = None, phase: list | None = None,
-         reference: str | None = None) -> int:
+         reference: str | None = None, path: tuple | None = None) -> int:
+    """The demo's flight; ``path``: (path file, PathSpec, Plan) of --path."""
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,
                                                                                        f"controller {controller}")
     mode = (f"simulator free-running at {rtf:g}x real time, {who} {FREE_RUNNING_LEAD} periods ahead" if rtf > 0
             else f"{who} in lock-step")
-    print(f"fwuav demo: {periods} periods from the paper's initial state, {variant} model, {mode}; "
-          f"output {out}", flush=True)
+    start = (f"a path of {len(path[1].segments)} segments from the hover orbit" if path else
+             "the paper's initial state")
+    print(f"fwuav demo: {periods} periods from {start}, {variant} model, {mode}; output {out}", flush=True)
     mpc_params = {k: v for k, v in (("controller", controller), ("time_budget_s", args.time_budget),
                                     ("max_iterations", args.max_iterations),
                                     ("max_jacobians", args.max_jacobians),
@@ -391,9 +448,9 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                                     ("extra_starts", getattr(args, "extra_starts", None)),
                                     ("seed", getattr(args, "seed", None)),
                                     ("delta_rates", getattr(args, "delta_rates", None)),
-                                    ("policy", policy)) if v is not None}
+                                    ("policy", policy), ("path", path and path[0])) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference)
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path))
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference)
     if phase is not None:
         phase[0] = "analysing"
@@ -401,13 +458,16 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     write_layout(out / "bag", out / LAYOUT_FILE)  # Foxglove: open bag/, import this layout (docs/nodes.md, Foxglove)
     if run["sim_rc"] != 0:
         print(f"fwuav demo: the simulator exited with {run['sim_rc']}:\n{run['sim_log']}", file=sys.stderr)
-    flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"), reference)
+    plan = path[2] if path else None
+    flight = analyse(out, scenario, periods, variant, mpc_params.get("formulation", "paper"), reference, plan)
     np.savez(out / "uncontrolled.npz", **flight.free_rows)
     T, solves = flight.T, flight.solves
-    ok, why = outcome(flight.boundaries, solves, flight.cmds, periods, run["sim_rc"], flight.late)
+    followed = path_report(path[1], plan, flight.ctrl["x"], flight.S) if path else None
+    ok, why = outcome(flight.boundaries, solves, flight.cmds, periods, run["sim_rc"], flight.late, followed)
     times = [v["solve_time_s"] for v in solves]
     summary = {
-        "periods": periods, "variant": variant, "outcome": "stabilised" if ok else "not stabilised",
+        "periods": periods, "variant": variant,
+        "outcome": ("flown" if ok else "not flown") if path else ("stabilised" if ok else "not stabilised"),
         "controller": controller, "mode": mode, "reference": reference or REFERENCE[variant],
         "real_time_factor": rtf if rtf > 0 else None,
         "periods_flown_without_their_command": flight.late,
@@ -423,22 +483,30 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
         "uncontrolled_status": flight.free_status,
         "error_uncontrolled_max": finite(np.nanmax(flight.err_u)) if len(flight.err_u) else None,
     }
+    if path:
+        summary.update(path_file=path[0], path=followed["segments"],
+                       final_position_error_m=followed["final_position_error_m"])
     (out / "summary.json").write_text(json.dumps(summary, indent=1, allow_nan=False))
     from fwuav_mpc.studies.figures import figure_fig4
 
-    figs = figure_fig4(out, flight.ctrl, flight.err_c, flight.free_rows, flight.err_u, flight.X_ref, flight.cmds,
-                       flight.S, "MPC" if controller == "mpc" else controller.rpartition(":")[2])
+    name = "MPC" if controller == "mpc" else controller.rpartition(":")[2]
+    figs = [] if path else figure_fig4(out, flight.ctrl, flight.err_c, flight.free_rows, flight.err_u, flight.X_ref,
+                                       flight.cmds, flight.S, name)
+    if path:
+        from fwuav_mpc.studies.figures import figure_path
+
+        figs += figure_path(out, flight.ctrl, flight.err_c, plan, path[1], flight.cmds, flight.S, name)
     print_summary(summary)
     print(f"bag: {out / 'bag'}\nfigures: {', '.join(str(f) for f in figs)}\nsummary: {out / 'summary.json'}")
     if not ok:
-        print(f"fwuav demo: NOT STABILISED ({len(why)} reason{'' if len(why) == 1 else 's'}, in the outcome line "
+        print(f"fwuav demo: {summary['outcome'].upper()} ({len(why)} reason{'' if len(why) == 1 else 's'}, in the outcome line "
               f"above and in summary.json)", file=sys.stderr)
     return 0 if ok else 1
 
 
 #: What ./fwuav demo writes into its folder (``--force`` removes these and nothing else).
 DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", "summary.json", "uncontrolled.npz", "fig4.png", "fig4.svg",
-                "error.png", "error.svg", LAYOUT_FILE,
+                "error.png", "error.svg", "path.png", "path.svg", LAYOUT_FILE,
                 "fig4_mpc.png", "fig4_mpc.svg")  # the figure's name before 2026-12-22, in older demo folders
 
 
@@ -509,4 +577,13 @@ def print_summary(s: dict) -> None:
         print(f"uncontrolled: {s['uncontrolled_status']}")
     if s["error_uncontrolled_max"] is not None:
         print(f"uncontrolled error reaches {s['error_uncontrolled_max']:.1f}; demo wall time {s['wall_time_s']:.1f} s")
+    if "path" in s:
+        print(f"\n{'segment':>7} {'kind':>5} {'target [m]':>22} {'periods':>7} {'error [cm]':>10} {'cross-track [cm]':>16}")
+        for i, g in enumerate(s["path"]):
+            err = "-" if g["position_error_m"] is None else f"{g['position_error_m'] * 100:.2f}"
+            xt = "-" if g["max_cross_track_m"] is None else f"{g['max_cross_track_m'] * 100:.2f}"
+            target = ", ".join(f"{c:g}" for c in g["target_m"])
+            print(f"{i:>7} {g['kind']:>5} {'[' + target + ']':>22} {g['periods']:>7} {err:>10} {xt:>16}")
+        fin = s["final_position_error_m"]
+        print(f"final position error {'-' if fin is None else format(fin * 100, '.2f') + ' cm'}")
     print(f"outcome: {s['outcome'].upper()}" + (f" ({'; '.join(s['outcome_reasons'])})" if s["outcome_reasons"] else ""))

@@ -122,3 +122,68 @@ def figure_fig4(out: Path, ctrl: dict, err_c: np.ndarray, free: dict, err_u: np.
         paths.append(p)
     plt.close(fig)
     return paths
+
+
+def figure_path(out: Path, ctrl: dict, err_c: np.ndarray, plan, spec, cmds: list, S: int,
+                controller: str = "rt-mpc") -> list[Path]:
+    """A flown path (docs/maneuvers.md), as Fig. 4 shows a hover: (a) the x-z track (altitude -z up) with the
+    path's straight legs, its points and the reference track (where each period's orbit starts); (b) the
+    speed along the flight and each period's reference speed; (c) the weighted error against each period's
+    reference; (d) the inputs Delta. ctrl: arrays t, x, x_dot of the recorded flight; plan, spec: the path's
+    Plan and PathSpec (fwuav_sim.path); cmds: the recorded commands."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t_ms, x = ctrl["t"] * 1e3, ctrl["x"]
+    points = np.array([np.zeros(3)] + spec.points())
+    origins = np.array([r.origin_m for r in plan.references] + [plan.end_m])
+    fig, ax = plt.subplots(4, 1, figsize=(10, 15))
+    a = ax[0]
+    a.plot(points[:, 0] * 100, -points[:, 2] * 100, "k--", lw=1, label="path (straight legs)")
+    a.plot(points[:, 0] * 100, -points[:, 2] * 100, "ks", ms=6, mfc="none", label="path points")
+    a.plot(origins[:, 0] * 100, -origins[:, 2] * 100, "o", color="C1", ms=3, label="reference: start of each period")
+    a.plot(x[:, 0] * 100, -x[:, 2] * 100, color="C0", lw=1.2, label=f"flown ({controller}), every substep")
+    a.set_xlabel("x [cm] (forward)")
+    a.set_ylabel("-z [cm] (up)")
+    a.set_aspect("equal", adjustable="datalim")
+    a.grid(alpha=0.3)
+    a.legend(fontsize=8)
+    a.set_title("(a) track in the x-z plane", fontsize=10)
+    a = ax[1]
+    a.plot(t_ms, np.linalg.norm(ctrl["x_dot"], axis=1), color="C0", lw=1, label="|x_dot| flown")
+    T_ms = (t_ms[S] - t_ms[0]) if len(t_ms) > S else 1.0
+    speeds = [float(np.linalg.norm(r.velocity_mps)) for r in plan.references]
+    a.step(np.arange(len(speeds) + 1) * T_ms, speeds + speeds[-1:], where="post", color="C1",
+           label="reference mean speed of each period")
+    a.set_ylabel("speed [m/s]")
+    a.grid(alpha=0.3)
+    a.legend(fontsize=8)
+    a.set_title("(b) speed", fontsize=10)
+    a = ax[2]
+    a.semilogy(t_ms, err_c, color="C0", label="every substep")
+    a.semilogy(t_ms[::S], err_c[::S], "o", color="C0", ms=3, label="period boundaries")
+    a.set_ylabel(r"$\|W_x \circ (X - X_d)\|$ [-]")
+    a.grid(alpha=0.3, which="both")
+    a.legend(fontsize=8)
+    a.set_title("(c) weighted error against each period's reference orbit", fontsize=10)
+    a = ax[3]
+    for c in cmds:
+        knots = np.asarray(c.delta).reshape(6, -1)
+        for j in range(6):
+            a.plot(np.asarray(c.knot_times_s) * 1e3, knots[j], color=f"C{j}", ls=("-", "--")[j % 2], lw=1,
+                   label=f"${NAMES[j]}$" if c is cmds[0] else None)
+    a.set_ylabel(r"$\Delta$ [rad]")
+    a.set_xlabel("t [ms]")
+    a.grid(alpha=0.3)
+    if cmds:
+        a.legend(fontsize=8, ncol=3)
+    a.set_title(r"(d) control inputs $\Delta$", fontsize=10)
+    fig.suptitle(f"A path flown by {controller} (docs/maneuvers.md)", y=0.995)
+    fig.tight_layout()
+    paths = [out / "path.png", out / "path.svg"]
+    for p in paths:
+        fig.savefig(p, dpi=110)
+    plt.close(fig)
+    return paths

@@ -47,8 +47,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--policy", metavar="FILE", default=None,
                         help="with --controller learned: the policy file made by ./fwuav train (default: the shipped "
                              "policy for the paper's closed loop)")
-    parser.add_argument("--periods", type=ranged(int, 1, 1000), default=3,
-                        help="flapping periods to fly, 1..1000 (default 3)")
+    parser.add_argument("--periods", type=ranged(int, 1, 1000), default=None,
+                        help="flapping periods to fly, 1..1000 (default 3; with --path, the path's)")
     parser.add_argument("--max-iterations", type=ranged(int, 0, 10_000), default=None,
                         help="work budget: Gauss-Newton iterations per MPC descent, 0..10000 (0: no optimization, "
                              "Delta = 0; default: the node's, 40)")
@@ -80,6 +80,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the orbit to track (a shipped name or an orbit file, e.g. one of ./fwuav orbit: "
                              "forward or climbing flight), from its initial state moved by the paper's perturbation "
                              "(default: the variant's hover orbit, from the paper's initial state)")
+    parser.add_argument("--path", metavar="FILE",
+                        help="fly this path (docs/maneuvers.md: hover: N / to: [x, y, z] with speed: S, NED metres "
+                             "relative to the start) from the hover orbit; the orbits it needs are found first (the "
+                             "shipped family, the orbit cache, else computed into it); summary.json gets a path entry "
+                             "per segment and path.png the track")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
                         help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")

@@ -9,8 +9,9 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from fwuav_msgs.msg import (BodyState, ControllerStatus, Diagnostics, SimulatorInfo, TrackingError,
                             WingKinematicsCommand, WingState)
-from geometry_msgs.msg import Point, Vector3
+from geometry_msgs.msg import Point, PoseStamped, Vector3
 from nav_msgs.msg import Odometry
+from nav_msgs.msg import Path as NavPath
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import ColorRGBA, Header
@@ -25,7 +26,7 @@ from fwuav_sim.tracking import tracking_error
 
 _CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
-            "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo}
+            "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -91,17 +92,20 @@ class SampleMessages:
     """
 
     def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None,
-                 displacement_m: np.ndarray | None = None) -> None:
+                 displacement_m: np.ndarray | None = None, origin_m: np.ndarray | None = None) -> None:
         """X_ref (S, 18): the reference's rows, if any; displacement_m (3,): how far it moves in a period
-        (v T of an orbit of mean velocity v; None: hover)."""
+        (v T of an orbit of mean velocity v; None: hover); origin_m (3,): where its period starts (a path's;
+        None: period_index x displacement_m). Row S, the next boundary, is measured against the reference's
+        end (origin + displacement)."""
         self.s = samples
         self.S = substeps_per_period
         self.tracking = None  # the rows' tracking errors against X_ref (S, 18), if given
         if X_ref is not None:
             rows = np.arange(len(samples.t))
-            origin = None
-            if displacement_m is not None and np.any(displacement_m):  # row S opens the next period
-                origin = (samples.period_index + rows // substeps_per_period)[:, None] * np.asarray(displacement_m)
+            disp = np.zeros(3) if displacement_m is None else np.asarray(displacement_m, dtype=float)
+            start = samples.period_index * disp if origin_m is None else np.asarray(origin_m, dtype=float)
+            origin = start[None] + (rows // substeps_per_period)[:, None] * disp[None] if np.any(start) or np.any(disp) \
+                else None
             e = tracking_error(samples.state.to_vector(), rows % substeps_per_period, X_ref, origin)
             self.tracking = [a.tolist() for a in e]
             self._error = TrackingError()
@@ -193,14 +197,33 @@ class SampleMessages:
         return m
 
 
+def path_message(origins_m: np.ndarray, stamp_s: float) -> NavPath:
+    """A path's reference track as nav_msgs/Path in the inertial frame: one pose per period, at the point
+    where its reference orbit's period starts (origins (N, 3) [m, NED]); identity orientations."""
+    out = NavPath()
+    out.header.stamp, out.header.frame_id = stamp(stamp_s), INERTIAL_FRAME
+    for o in np.asarray(origins_m, dtype=float):
+        ps = PoseStamped()
+        ps.header = out.header
+        ps.pose.position = Point(x=float(o[0]), y=float(o[1]), z=float(o[2]))
+        ps.pose.orientation.w = 1.0
+        out.poses.append(ps)
+    return out
+
+
 def command_message(period_index: int, start_time_s: float, T_s: float, knots: np.ndarray,
-                    horizon_cost: float, stamp_s: float) -> WingKinematicsCommand:
-    """A command for one period from knots (6, n_s+1) [rad] (row-major in the message)."""
+                    horizon_cost: float, stamp_s: float, reference: str = "",
+                    reference_origin_m=(0.0, 0.0, 0.0)) -> WingKinematicsCommand:
+    """A command for one period from knots (6, n_s+1) [rad] (row-major in the message); ``reference``: the
+    orbit the period flies and tracks, its period starting at ``reference_origin_m`` (a path's; "": the
+    simulator's own)."""
     n_s = knots.shape[1] - 1
+    o = np.asarray(reference_origin_m, dtype=float)
     return WingKinematicsCommand(
         header=Header(stamp=stamp(stamp_s), frame_id=BODY_FRAME), period_index=period_index,
         start_time_s=start_time_s, knot_times_s=(start_time_s + np.arange(n_s + 1) * (T_s / n_s)).tolist(),
-        delta=np.asarray(knots, dtype=float).reshape(-1).tolist(), horizon_cost=float(horizon_cost))
+        delta=np.asarray(knots, dtype=float).reshape(-1).tolist(), horizon_cost=float(horizon_cost),
+        reference=reference, reference_origin=Point(x=float(o[0]), y=float(o[1]), z=float(o[2])))
 
 
 _COLOURS = {"thorax": (0.25, 0.18, 0.12), "abdomen": (0.35, 0.25, 0.15), "wing": (0.95, 0.5, 0.05)}

@@ -11,6 +11,7 @@ from __future__ import annotations
 import sys
 import time
 from dataclasses import replace
+from typing import NamedTuple
 
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
@@ -53,6 +54,17 @@ PARAMS = [
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
 ]
+class Track(NamedTuple):
+    """What a period flies and is measured against: the base kinematics (None: the scenario's), the
+    reference's rows (S, 18) (None: no tracking error), its displacement per period and where its period
+    starts (None: period index x displacement, the simulator's own reference)."""
+
+    kinematics: object
+    X_ref: np.ndarray | None
+    displacement_m: np.ndarray | None
+    origin_m: np.ndarray | None
+
+
 #: The longest wait at a period's start for a command already on its way [s] (free-running).
 COMMAND_INTAKE_S = 0.002
 NODE_KEYS = ("scenario", "reference", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s")  # resolved here
@@ -76,7 +88,7 @@ class SimNode(Node):
         self.dims = body_dimensions()
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()
-                    if name not in ("command", "controller_status")}
+                    if name not in ("command", "controller_status", "path")}  # the controller's
         topic, msg_type = ros_io.TOPICS["command"]
         self.command_topic = self.resolve_topic_name(topic)
         self.create_subscription(msg_type, topic, self._on_command, ros_io.QOS["command"])
@@ -84,6 +96,9 @@ class SimNode(Node):
         reference = values["reference"] or reference_of(scenario)
         self.contract = contract(self.settings, scenario, values["scenario"], reference)
         self.X_ref, self.displacement_m = self._reference_rows(reference, scenario)
+        self.orbits: dict[str, Track] = {}  # a path's orbits, by the name the commands give
+        self.references: dict[int, Track | None] = {}  # period -> the orbit its command named
+        self.track = Track(None, self.X_ref, self.displacement_m, None)  # what the next boundary is measured against
         self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
@@ -107,11 +122,36 @@ class SimNode(Node):
         try:
             knots = check_command(msg.period_index, msg.start_time_s, msg.knot_times_s, msg.delta,
                                   period, start_s, s.T_s, self.settings)
+            reference = self._reference_of(msg)
         except CommandError as exc:
             self.lockstep.controller_seen = True
             self.get_logger().error(f"command refused: {exc}")
             return
+        self.references[msg.period_index] = reference
         self.lockstep.receive(msg.period_index, knots)
+
+    def _reference_of(self, msg) -> "Track | None":
+        """The orbit a command names for its period (a path's), loaded once per name: None for the
+        simulator's own; CommandError if it does not load, is of another variant or flaps at another
+        frequency than the simulator's scenario."""
+        if not msg.reference:
+            return None
+        if msg.reference not in self.orbits:
+            try:
+                orbit = load_scenario(msg.reference)
+            except ScenarioError as exc:
+                raise CommandError(f"reference: {exc}") from None
+            sc = self.session.scenario
+            if orbit.model.aero.variant != sc.model.aero.variant:
+                raise CommandError(f"reference {msg.reference}: an orbit of the {orbit.model.aero.variant} variant, the "
+                                   f"simulator flies {sc.model.aero.variant}")
+            if float(orbit.kinematics.T) != float(sc.kinematics.T):
+                raise CommandError(f"reference {msg.reference}: flaps at f = {orbit.kinematics.f:.9g} Hz, the simulator at "
+                                   f"{sc.kinematics.f:.9g} Hz (a path's orbits keep the hover orbit's frequency)")
+            self.orbits[msg.reference] = Track(orbit.kinematics, reference_rows(orbit, self.settings.substeps_per_period),
+                                               orbit.displacement_m, None)
+        o = msg.reference_origin
+        return self.orbits[msg.reference]._replace(origin_m=np.array([o.x, o.y, o.z]))
 
     def _command_publishers(self) -> int:
         return self.count_publishers(self.command_topic)
@@ -196,8 +236,7 @@ class SimNode(Node):
             p = self.session.period_index
             if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
                 self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
-            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, self.X_ref,
-                                                     self.displacement_m), 0)
+            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, *self.track[1:]), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
             if not go:
@@ -206,8 +245,11 @@ class SimNode(Node):
                 wall0 = time.monotonic()  # pace from the first period's start (after any wait for its command)
             if stop.requested:
                 break
-            samples = self.session.fly_period(knots)
-            msgs = ros_io.SampleMessages(samples, S, self.X_ref, self.displacement_m)
+            ref = self.references.pop(p, None)
+            samples = self.session.fly_period(knots, None if ref is None else ref.kinematics)
+            track = Track(None, self.X_ref, self.displacement_m, None) if ref is None else ref
+            msgs = ros_io.SampleMessages(samples, S, *track[1:])
+            self.track = track if track.origin_m is None else track._replace(origin_m=track.origin_m + track.displacement_m)
             last = (msgs, samples)
             self.publish_joints(msgs, 0)
             for row in range(1, min(S, samples.n_valid)):
