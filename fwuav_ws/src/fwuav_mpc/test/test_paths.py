@@ -50,13 +50,13 @@ TWO_LEGS = """path:
   - to: [0.2, 0.0, 0.0]
     speed: 0.3
   - hover: 2
-  - to: [0.35, 0.0, 0.0]
-    speed: 0.15
+  - to: [0.2, 0.0, -0.1]
+    speed: 0.1
   - hover: 3
 """
 
 
-def test_rt_mpc_flies_a_two_leg_path_within_the_floors(tmp_path, monkeypatch):
+def test_rt_mpc_flies_a_forward_and_a_climbing_leg_within_the_floors(tmp_path, monkeypatch):
     monkeypatch.setenv("FWUAV_ORBIT_CACHE", str(tmp_path))  # the shipped family only: nothing computed
     family = Family(compute=False)
     spec = parse_path(TWO_LEGS, "two_legs", family.T_s)
@@ -70,4 +70,4 @@ def test_rt_mpc_flies_a_two_leg_path_within_the_floors(tmp_path, monkeypatch):
     legs = [s["max_cross_track_m"] for s in report["segments"] if s["kind"] == "to"]
     assert max(hover_ends) <= FLOOR_HOVER_END_M and max(legs) <= FLOOR_CROSS_TRACK_M
     # each boundary was measured against its own period's reference: the vehicle really went there
-    assert np.linalg.norm(flight.x_m[-1] - [0.35, 0.0, 0.0]) == pytest.approx(report["final_position_error_m"])
+    assert np.linalg.norm(flight.x_m[-1] - [0.2, 0.0, -0.1]) == pytest.approx(report["final_position_error_m"])
