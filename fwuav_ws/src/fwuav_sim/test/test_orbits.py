@@ -74,3 +74,21 @@ def test_the_family_finds_shipped_orbits_by_velocity_and_hover_at_zero(tmp_path,
         assert fam.orbit_for(v) == f"family/{path.stem}"
     with pytest.raises(ValueError, match="no orbit of mean velocity"):
         fam.orbit_for((0.0123, 0.0, 0.0))
+
+
+def test_an_installed_workspace_finds_the_shipped_family_in_share(tmp_path, monkeypatch):
+    """Without a source tree's scenarios/family/ (a colcon install without --symlink-install), the family is
+    share/fwuav_sim/scenarios/family/, and its orbits keep their shipped names (family/<stem>)."""
+    import shutil
+
+    from fwuav_sim import scenario
+    from fwuav_sim.studies import family
+
+    share = tmp_path / "share" / "scenarios"
+    shutil.copytree(FAMILY_DIR, share / "family")
+    monkeypatch.setattr(family, "FAMILY_DIR", tmp_path / "no_source_tree")
+    monkeypatch.setattr(scenario, "_installed_candidates", lambda name: [share / name, share / f"{name}.yaml"])
+    monkeypatch.setenv("FWUAV_ORBIT_CACHE", str(tmp_path / "cache"))
+    fam = Family(compute=False)
+    assert fam.shipped == share / "family"
+    assert fam.orbit_for((0.5, 0.0, 0.0)) == "family/orbit_paper_varying_vx+0.50_vz+0.00"

@@ -27,6 +27,16 @@ SAME_VELOCITY = 1e-9
 COMPUTE = Continuation(step=0.05, min_step=0.05 / 8, max_iterations=300, trust=0.1)
 
 
+def shipped_dir() -> Path:
+    """The shipped family's folder: scenarios/family/ of the source tree (or a symlink install), else that
+    of share/fwuav_sim in an installed workspace (where scenario.resolve finds its orbits too)."""
+    if FAMILY_DIR.is_dir():
+        return FAMILY_DIR
+    from fwuav_sim.scenario import _installed_candidates
+
+    return next((c for c in _installed_candidates("family") if c.is_dir()), FAMILY_DIR)
+
+
 def cache_dir() -> Path:
     """Where computed orbits are kept: $FWUAV_ORBIT_CACHE, else ~/.cache/fwuav/orbits."""
     return Path(os.environ.get("FWUAV_ORBIT_CACHE") or Path.home() / ".cache" / "fwuav" / "orbits")
@@ -44,20 +54,21 @@ class Family:
     def __init__(self, variant: str = "paper", dirs: tuple | None = None, compute: bool = True, report=None) -> None:
         self.variant, self.compute, self.report = variant, compute, report
         self.hover = REFERENCE[variant]
-        self.dirs = tuple(Path(d) for d in (dirs if dirs is not None else (FAMILY_DIR, cache_dir())))
+        self.shipped = shipped_dir()
+        self.dirs = tuple(Path(d) for d in (dirs if dirs is not None else (self.shipped, cache_dir())))
         self.known: dict[tuple, str] = {}
         for d in self.dirs:
             for f in sorted(d.glob("*.yaml")) if d.is_dir() else []:
                 doc = yaml.safe_load(f.read_text())
                 if (doc or {}).get("model", {}).get("variant", "paper") == variant and "mean_velocity" in doc:
-                    self.known.setdefault(tuple(float(c) for c in doc["mean_velocity"]), self._name(f))
+                    self.known.setdefault(tuple(float(c) for c in doc["mean_velocity"]), self._name(f, self.shipped))
         self.T_s = float(load_scenario(self.hover).kinematics.T)
 
     @staticmethod
-    def _name(f: Path) -> str:
+    def _name(f: Path, shipped: Path) -> str:
         """How a command names an orbit file: family/<stem> for a shipped one (any simulator finds it among
         its shipped scenarios), the file's path for one of the cache."""
-        return f"family/{f.stem}" if f.parent.resolve() == FAMILY_DIR.resolve() else str(f)
+        return f"family/{f.stem}" if f.parent.resolve() == shipped.resolve() else str(f)
 
     def lookup(self, velocity) -> str | None:
         v = np.asarray(velocity, dtype=float)
