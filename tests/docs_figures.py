@@ -113,11 +113,50 @@ FIGURES = {
     "learned": lambda: _flight("learned", 6),
     "open-loop": lambda: _flight("open-loop", 2),
     "Table 1 J": _table1_J,
+    **{f"rt-mpc forward {v:g}": (lambda v=v: _forward(v)) for v in (0.1, 0.3, 0.5, 0.8, 1.0)},
+    "path test": lambda: _path_test(),
     **{f"{name} {outcome}": (lambda n=name, o=outcome: _campaign_fractions(n, o))
        for name in CAMPAIGNS for outcome in ("stabilised", "left_envelope")},
     **{f"{name} median": (lambda n=name: _campaign_medians(n)) for name in CAMPAIGNS},
     **{f"{name} bound": (lambda n=name: _campaign_bound(n)) for name in CAMPAIGNS},
 }
+
+
+def _forward(v_mps: float) -> list[float]:
+    """rt-mpc's weighted errors from the paper's perturbation of the shipped family's orbit of v_mps forward,
+    as ``./fwuav demo --reference`` flies it (6 periods, in-process)."""
+    from fwuav_sim.scenario import load_scenario
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly
+    from fwuav_mpc.control.registry import make_controller
+    from fwuav_mpc.ros.demo import demo_scenario
+
+    ref = f"family/orbit_paper_varying_vx+{v_mps:.2f}_vz+0.00"
+    with tempfile.TemporaryDirectory() as tmp:
+        scenario = load_scenario(str(demo_scenario(Path(tmp), "paper", 6, reference=ref)))
+    return fly(make_controller("rt-mpc", ControlSetup(reference=ref)), 6, scenario).errors
+
+
+PATH_TEST = ("path:\n  - hover: 2\n  - to: [0.2, 0.0, 0.0]\n    speed: 0.3\n  - hover: 2\n"
+             "  - to: [0.2, 0.0, -0.1]\n    speed: 0.1\n  - hover: 3\n")
+
+
+def _path_test() -> list[float]:
+    """rt-mpc on the in-process test's path (fwuav_mpc/test/test_paths.py), on the shipped family only: the
+    hover ends' position errors, then the legs' largest cross-track distances [cm]."""
+    from fwuav_sim.path import parse_path, path_report, plan_path
+    from fwuav_sim.studies.family import Family
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly
+    from fwuav_mpc.control.registry import make_controller
+
+    family = Family(dirs=(Family(compute=False).shipped,), compute=False)
+    spec = parse_path(PATH_TEST, "test", family.T_s)
+    plan = plan_path(spec, family.hover, family.T_s, family.orbit_for)
+    flight = fly(make_controller("rt-mpc", ControlSetup()), len(plan.references), family.hover, plan=plan)
+    segments = path_report(spec, plan, flight.x_m, 100)["segments"]
+    return ([100 * s["position_error_m"] for s in segments if s["kind"] == "hover"]
+            + [100 * s["max_cross_track_m"] for s in segments if s["kind"] == "to"])
 
 
 def _rt_mpc(**options) -> list[float]:
@@ -234,6 +273,11 @@ CLAIMS = [
           "(campaign/rt-mpc-60/summary.json)) |", "rt-mpc-60 bound", (0,), ".1f", skip=9),
     Claim("docs/controllers.md", "| the two-period MPC (`mpc`; [campaign/mpc-60](campaign/mpc-60/summary.json)) |",
           "mpc-60 bound", (0,), ".2f", skip=9),
+    # the maneuvers page
+    Claim("docs/maneuvers.md", "| hover (the README's headline) |", "rt-mpc", E36),
+    *[Claim("docs/maneuvers.md", f"| {v:.1f} m/s |", f"rt-mpc forward {v:g}", E36) for v in (0.1, 0.3, 0.5, 0.8, 1.0)],
+    Claim("docs/maneuvers.md", "climb to [0.2, 0, −0.1] at 0.1, hover 3 (the test's, in-process) |", "path test",
+          (0, 1, 2, 3, 4), ".2f"),
     # the campaigns page
     Claim("docs/campaigns.md", "same perturbations: stabilised", "rt-mpc-60 stabilised", S3, ".2f"),
     Claim("docs/campaigns.md", "at scales 0.25 / 0.5 / 1 (`mpc`:", "mpc-60 stabilised", S3, ".2f"),
