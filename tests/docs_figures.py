@@ -114,6 +114,8 @@ FIGURES = {
     "open-loop": lambda: _flight("open-loop", 2),
     "Table 1 J": _table1_J,
     **{f"rt-mpc forward {v:g}": (lambda v=v: _forward(v)) for v in (0.1, 0.3, 0.5, 0.8, 1.0)},
+    "mpc forward 0.1": lambda: _forward(0.1, "mpc"),
+    "example forward 0.1": lambda: _forward(0.1, "example"),
     "path test": lambda: _path_test(),
     **{f"{name} {outcome}": (lambda n=name, o=outcome: _campaign_fractions(n, o))
        for name in CAMPAIGNS for outcome in ("stabilised", "left_envelope")},
@@ -122,9 +124,9 @@ FIGURES = {
 }
 
 
-def _forward(v_mps: float) -> list[float]:
-    """rt-mpc's weighted errors from the paper's perturbation of the shipped family's orbit of v_mps forward,
-    as ``./fwuav demo --reference`` flies it (6 periods, in-process)."""
+def _forward(v_mps: float, controller: str = "rt-mpc") -> list[float]:
+    """A controller's weighted errors from the paper's perturbation of the shipped family's orbit of v_mps
+    forward, as ``./fwuav demo --reference`` flies it (6 periods, in-process)."""
     from fwuav_sim.scenario import load_scenario
     from fwuav_mpc.control.controller import ControlSetup
     from fwuav_mpc.control.loop import fly
@@ -134,7 +136,13 @@ def _forward(v_mps: float) -> list[float]:
     ref = f"family/orbit_paper_varying_vx+{v_mps:.2f}_vz+0.00"
     with tempfile.TemporaryDirectory() as tmp:
         scenario = load_scenario(str(demo_scenario(Path(tmp), "paper", 6, reference=ref)))
-    return fly(make_controller("rt-mpc", ControlSetup(reference=ref)), 6, scenario).errors
+    setup = ControlSetup(reference=ref)
+    if controller == "example":
+        sys.path.insert(0, str(ROOT / "examples"))
+        from poincare_feedback import PoincareFeedback
+
+        return fly(PoincareFeedback(setup), 6, scenario).errors
+    return fly(make_controller(controller, setup), 6, scenario).errors
 
 
 PATH_TEST = ("path:\n  - hover: 2\n  - to: [0.2, 0.0, 0.0]\n    speed: 0.3\n  - hover: 2\n"
@@ -276,6 +284,8 @@ CLAIMS = [
     # the maneuvers page
     Claim("docs/maneuvers.md", "| hover (the README's headline) |", "rt-mpc", E36),
     *[Claim("docs/maneuvers.md", f"| {v:.1f} m/s |", f"rt-mpc forward {v:g}", E36) for v in (0.1, 0.3, 0.5, 0.8, 1.0)],
+    Claim("docs/maneuvers.md", "| 0.1 m/s, `mpc` (hover: 0.0117 / 0.0083) |", "mpc forward 0.1", E36),
+    Claim("docs/maneuvers.md", "| 0.1 m/s, the example (hover: 0.0170 / 0.0142) |", "example forward 0.1", E36),
     Claim("docs/maneuvers.md", "climb to [0.2, 0, −0.1] at 0.1, hover 3 (the test's, in-process) |", "path test",
           (0, 1, 2, 3, 4), ".2f"),
     # the campaigns page
