@@ -150,7 +150,7 @@ PATH_TEST = ("path:\n  - hover: 2\n  - to: [0.2, 0.0, 0.0]\n    speed: 0.3\n  - 
 
 
 def _path_test() -> list[float]:
-    """rt-mpc on the in-process test's path (fwuav_mpc/test/test_paths.py), on the shipped family only: the
+    """rt-mpc on the in-process test's path (fwuav_mpc/test/test_path_tracking.py), on the shipped family only: the
     hover ends' position errors, then the legs' largest cross-track distances [cm]."""
     from fwuav_sim.path import parse_path, path_report, plan_path
     from fwuav_sim.studies.family import Family

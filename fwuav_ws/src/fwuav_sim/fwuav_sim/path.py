@@ -88,7 +88,7 @@ def parse_path(text: str, source: str = "path", T_s: float | None = None) -> Pat
         raise PathError(f"{source}: path: expected a non-empty list of segments (hover: N, or to: [x, y, z] with speed: S)")
     segments, here = [], np.zeros(3)
     for i, e in enumerate(entries):
-        where = f"path[{i}]"
+        where = f"{source}: path[{i}]"
         if not isinstance(e, dict):
             raise PathError(f"{where}: expected hover: N or to: [x, y, z] with speed: S, got {e!r}")
         if set(e) == {"hover"}:
@@ -170,10 +170,12 @@ class Plan(NamedTuple):
         """Every orbit the plan flies, each once, in order of first use."""
         return list(dict.fromkeys([r.orbit for r in self.references] + [self.hover_orbit]))
 
-    def shifted(self, by_m: np.ndarray, first_period: int) -> "Plan":
+    def shifted(self, by_m: np.ndarray, first_period: int, before: "Callable[[int], Reference] | None" = None) -> "Plan":
         """The plan moved by ``by_m`` [m] and started at ``first_period`` (a path given to a running stack:
-        from the point it holds, at the next period not yet answered)."""
-        refs = [Reference(self.hover_orbit, np.asarray(by_m, dtype=float), -1)] * first_period
+        from the point it holds, at the next period not yet answered); the periods before keep
+        ``before(period)``'s references (those already commanded; default: hover at ``by_m``)."""
+        hold = Reference(self.hover_orbit, np.asarray(by_m, dtype=float), -1)
+        refs = [before(p) if before else hold for p in range(first_period)]
         refs += [r._replace(origin_m=r.origin_m + by_m) for r in self.references]
         return Plan(refs, self.hover_orbit, self.end_m + by_m)
 

@@ -72,6 +72,8 @@ def test_the_plan_is_a_continuous_reference_track():
     assert plan.at(len(refs) + 10).orbit == "hover" and np.allclose(plan.at(len(refs)).origin_m, plan.end_m)
     moved = plan.shifted(np.array([0.2, 0.0, 0.0]), 4)
     assert len(moved.references) == len(refs) + 4 and np.allclose(moved.at(4).origin_m, [0.2, 0.0, 0.0])
+    kept = plan.shifted(np.array([0.2, 0.0, 0.0]), 6, before=plan.at)  # periods 0-5 were commanded already
+    assert kept.references[:6] == refs[:6] and np.allclose(kept.at(6).origin_m, [0.2, 0.0, 0.0])
 
 
 def test_a_missing_orbit_is_refused_naming_the_leg():

@@ -42,7 +42,7 @@ from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.path import PathError, Plan, Reference, load_path, parse_path, plan_path
+from fwuav_sim.path import PathError, Plan, Reference, load_path, parse_path, plan_path, segment_periods
 from fwuav_sim.scenario import ScenarioError
 from fwuav_sim.topics import SET_PATH_SERVICE
 from fwuav_sim.studies.family import Family
@@ -165,6 +165,8 @@ class ControllerNode(Node):
             raise ParameterError(f"controller: {self.spec}: compute raised {type(exc).__name__}: {exc}") from None
         self.label = "mpc" if self.spec == "mpc" else "controller"
         self.plan: Plan | None = None  # a path's references, one per period (None: hover the reference)
+        self._family: Family | None = None
+        self.path_first = 0  # the first period of the plan's path (one given over the service: later)
         if v["path"]:
             self.plan = self._plan(load_path(v["path"], self.setup.T_s), "path")
         self.schedule = AnswerSchedule(self.setup, v["periods"], v["ahead_periods"] if v["ahead"] else 0,
@@ -185,7 +187,9 @@ class ControllerNode(Node):
     def _plan(self, spec, what: str, by_m=None, first_period: int = 0) -> Plan:
         """The plan of a path (fwuav_sim.path.plan_path) on the family of this node's variant: orbits known
         only (shipped or in the cache); PathError naming ``what`` and the entry otherwise."""
-        family = Family(self.setup.orbit.model.aero.variant, compute=False)
+        if self._family is None:  # read once: the shipped family and the cache as they are at the first path
+            self._family = Family(self.setup.orbit.model.aero.variant, compute=False)
+        family = self._family
         if self.setup.reference != family.hover:
             raise PathError(f"{what}: a path starts from the hover orbit {family.hover}; the node's reference is "
                             f"{self.setup.reference}")
@@ -193,8 +197,9 @@ class ControllerNode(Node):
             plan = plan_path(spec, family.hover, self.setup.T_s, family.orbit_for)
         except PathError as exc:
             raise PathError(f"{what}: {exc}") from None
-        if by_m is not None:
-            plan = plan.shifted(by_m, first_period)
+        if by_m is not None:  # the periods before keep the references they were commanded with
+            hold = Reference(family.hover, np.asarray(by_m, dtype=float), -1)
+            plan = plan.shifted(by_m, first_period, lambda p: self.reference(p) or hold)
         self.controller.prepare(plan.orbits())
         return plan
 
@@ -205,25 +210,28 @@ class ControllerNode(Node):
 
     def _publish_path(self) -> None:
         """The plan's reference track on fwuav/path (latched): one pose per period start, and its end."""
-        origins = np.array([r.origin_m for r in self.plan.references] + [self.plan.end_m])
+        origins = np.array([r.origin_m for r in self.plan.references[self.path_first:]] + [self.plan.end_m])
         self.pub["path"].publish(ros_io.path_message(origins, 0.0))
 
     def _on_set_path(self, request, response):
         """fwuav/set_path: a new path (its text) from the next period not yet answered, starting where the
-        vehicle's reference holds then; refused while a leg is being flown or if the path is invalid."""
+        vehicle's reference holds then (the periods already commanded keep their references; a path given
+        while the current one hovers between legs replaces the rest of it); refused if that period is on a
+        leg of the current path, or if the path is invalid."""
         first = self.schedule.next_unanswered()
         here = self.reference(first)
         try:
             if here is not None and here.orbit != self.plan.hover_orbit:
-                raise PathError(f"period {first} is on a leg of the current path (until period "
-                                f"{len(self.plan.references)}); give a new path once it hovers")
+                leg_end = segment_periods(self.plan)[here.segment][1]
+                raise PathError(f"period {first} is on a leg of the current path (until period {leg_end}); give a "
+                                f"new path once it hovers")
             spec = parse_path(request.path, "path", self.setup.T_s)
             plan = self._plan(spec, "path", np.zeros(3) if here is None else here.origin_m, first)
         except PathError as exc:
             response.accepted, response.message = False, str(exc)
             print(f"{self.label}: path refused: {exc}", flush=True)
             return response
-        self.plan = plan
+        self.plan, self.path_first = plan, first
         self._publish_path()
         response.accepted, response.first_period = True, first
         response.periods = len(plan.references) - first

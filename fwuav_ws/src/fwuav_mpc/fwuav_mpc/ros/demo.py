@@ -265,8 +265,9 @@ class Flight(NamedTuple):
 
 def path_errors(X: np.ndarray, S: int, plan: Plan) -> np.ndarray:
     """(N,) weighted errors of the 18-vectors X (N, 18), row p S + k substep k of period p, each against its
-    period's reference on a path (the orbit's row k moved to where its period starts), as the simulator's
-    TrackingError measures them."""
+    period's reference on a path (the orbit's row k moved to where its period starts). As the simulator's
+    TrackingError at every row but the boundaries: there (row 0 of a period) this measures against the
+    period that starts, as the controller sees it, the simulator against the end of the period before."""
     rows: dict[str, np.ndarray] = {}
     out = np.empty(len(X))
     for p in range((len(X) + S - 1) // S):

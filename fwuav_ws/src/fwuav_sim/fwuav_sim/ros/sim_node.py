@@ -246,6 +246,8 @@ class SimNode(Node):
             if stop.requested:
                 break
             ref = self.references.pop(p, None)
+            if ref is None and knots is None and self.track.origin_m is not None:
+                ref = self.track  # on a path without this period's command: its reference flies on (Delta = 0)
             samples = self.session.fly_period(knots, None if ref is None else ref.kinematics)
             track = Track(None, self.X_ref, self.displacement_m, None) if ref is None else ref
             msgs = ros_io.SampleMessages(samples, S, *track[1:])

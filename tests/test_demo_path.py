@@ -111,7 +111,8 @@ def test_a_running_controller_takes_a_path_over_its_service(tmp_path, ros_env):
     origins = [cmds[p][1][0] for p in range(first, first + g["periods"] + 1)]
     assert origins[0] == pytest.approx(0.0, abs=1e-12) and all(b >= a for a, b in zip(origins, origins[1:]))
     assert cmds[first + g["periods"]][0] == "hover_abdomen" and origins[-1] == pytest.approx(0.05)
-    assert "path refused: path[1].to" in ctl.output() and "path accepted" in ctl.output()
+    assert "path refused: path: path[1].to" in ctl.output() and "path accepted" in ctl.output()
+    assert "command refused" not in sim.output()  # the simulator flew every command, the path's orbits too
 
 
 @pytest.mark.parametrize("text, says", [
