@@ -132,7 +132,7 @@ def test_demo_whose_simulator_is_interrupted_from_outside_says_so(tmp_path, ros_
     ends as interrupted (130), instead of NOT STABILISED with a reason for every period left."""
     rc, text = interrupt(["demo", *DEMO_ARGS, "-o", str(tmp_path / "demo")], DEMO_READY, tmp_path / "demo.log",
                          extra_s=4.0, env=ros_env, target=_sim_node_of)
-    assert rc == 130, text
+    assert rc == 130, text  # the signal may land while the node is still importing: the demo says the same
     assert "the nodes were interrupted from outside the demo (sim_node)" in text, text
     assert "NOT STABILISED" not in text and "no command" not in text, text
     assert '"interrupted_while": "the nodes were interrupted"' in (tmp_path / "demo" / "summary.json").read_text()
@@ -257,3 +257,20 @@ def test_train_keeps_the_finished_labels_and_says_how_to_resume(tmp_path, sig, w
     for path in (out / "labels").rglob("run-*.npz"):
         with np.load(path, allow_pickle=False) as z:
             assert z["dx"].shape[1] == 12
+
+
+def test_a_node_killed_by_a_signal_before_it_could_say_so_counts_as_stopped_by_it(tmp_path):
+    """A signal that lands while a node's Python is still importing kills it (exit status -2) before its
+    handler can log "stopped by SIGINT": NodeProcess.stopped_by reads the exit status then, so the demo
+    reports the nodes as interrupted from outside instead of a failed flight."""
+    import os
+
+    from fwuav_sim.ros.launch import NodeProcess
+
+    (tmp_path / "slow_import.py").write_text("import time\ntime.sleep(600)\n")
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}
+    node = NodeProcess("slow_import", {}, env, tmp_path / "slow.log")
+    time.sleep(1.0)  # inside the 600 s import
+    node.popen.send_signal(signal.SIGINT)
+    assert node.popen.wait(timeout=120) == -signal.SIGINT
+    assert node.stopped_by() == "SIGINT" and "stopped by" not in node.text()

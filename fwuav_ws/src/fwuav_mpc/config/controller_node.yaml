@@ -29,6 +29,8 @@ fwuav_controller:
     ahead: false
     # with ahead: answer this many periods ahead (2: a command has two periods of wall time, so one slow solve is still in time; the demo's free-running choice) (an integer in [1, 4])
     ahead_periods: 1
+    # a path file to fly from period 0 (docs/maneuvers.md: hover / to segments, NED metres relative to the start); every orbit it needs must be in the family or the orbit cache (./fwuav demo --path computes them first). Empty: hover the reference; a path can also be given later, service fwuav/set_path (a string)
+    path: ""
     # threads of the compiled flight model in this process; 0: numba's default (one per core); 1 leaves the other cores to the simulator and the recorder in a free-running loop (an integer in [0, 256])
     kernel_threads: 0
     # prediction horizon [periods] (an integer in [1, 10])

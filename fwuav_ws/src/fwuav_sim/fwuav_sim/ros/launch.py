@@ -88,9 +88,13 @@ class NodeProcess:
         return self.popen.poll() is None
 
     def stopped_by(self) -> str | None:
-        """The signal that stopped the node ("SIGINT"), as its log says, or None."""
+        """The signal that stopped the node ("SIGINT"), as its log says, or as its exit status says when it
+        came before the node could say it (while Python was still importing: killed by the signal); or None."""
         m = re.search(rf"\]: {STOPPED_BY}(SIG[A-Z]+)$", self.text(), re.M)
-        return m.group(1) if m else None
+        if m:
+            return m.group(1)
+        rc = self.popen.poll()
+        return signal.Signals(-rc).name if rc is not None and -rc in (signal.SIGINT, signal.SIGTERM) else None
 
     def stop(self, timeout: float = 60.0) -> int:
         """SIGINT (the nodes finish cleanly on it), then wait; SIGKILL if it hangs."""
