@@ -44,9 +44,11 @@ REFLOWN = ("rt-mpc-60", "poincare-60", "open-loop-200", "learned-300")
 
 # -- figures computed here -------------------------------------------------------------------------
 
-def _flight(controller: str, periods: int, variant: str = "paper", substeps: int = 100, **options) -> list[float]:
+def _flight(controller: str, periods: int, variant: str = "paper", substeps: int = 100, reference: str | None = None,
+            **options) -> list[float]:
     """The weighted error at every boundary of the demo's flight (the paper's initial state on the
-    variant's reference orbit) under ``controller``, flown in-process."""
+    variant's reference orbit, or the paper's perturbation of ``reference``'s) under ``controller``, flown
+    in-process."""
     from fwuav_sim.scenario import REFERENCE, load_scenario
     from fwuav_mpc.control.controller import ControlSetup
     from fwuav_mpc.control.loop import fly
@@ -54,8 +56,8 @@ def _flight(controller: str, periods: int, variant: str = "paper", substeps: int
     from fwuav_mpc.ros.demo import demo_scenario
 
     with tempfile.TemporaryDirectory() as tmp:
-        scenario = load_scenario(str(demo_scenario(Path(tmp), variant, periods)))
-    setup = ControlSetup(reference=REFERENCE[variant], variant=variant, substeps_per_period=substeps)
+        scenario = load_scenario(str(demo_scenario(Path(tmp), variant, periods, reference=reference)))
+    setup = ControlSetup(reference=reference or REFERENCE[variant], variant=variant, substeps_per_period=substeps)
     if controller == "example":
         sys.path.insert(0, str(ROOT / "examples"))
         from poincare_feedback import PoincareFeedback
@@ -127,22 +129,7 @@ FIGURES = {
 def _forward(v_mps: float, controller: str = "rt-mpc") -> list[float]:
     """A controller's weighted errors from the paper's perturbation of the shipped family's orbit of v_mps
     forward, as ``./fwuav demo --reference`` flies it (6 periods, in-process)."""
-    from fwuav_sim.scenario import load_scenario
-    from fwuav_mpc.control.controller import ControlSetup
-    from fwuav_mpc.control.loop import fly
-    from fwuav_mpc.control.registry import make_controller
-    from fwuav_mpc.ros.demo import demo_scenario
-
-    ref = f"family/orbit_paper_varying_vx+{v_mps:.2f}_vz+0.00"
-    with tempfile.TemporaryDirectory() as tmp:
-        scenario = load_scenario(str(demo_scenario(Path(tmp), "paper", 6, reference=ref)))
-    setup = ControlSetup(reference=ref)
-    if controller == "example":
-        sys.path.insert(0, str(ROOT / "examples"))
-        from poincare_feedback import PoincareFeedback
-
-        return fly(PoincareFeedback(setup), 6, scenario).errors
-    return fly(make_controller(controller, setup), 6, scenario).errors
+    return _flight(controller, 6, reference=f"family/orbit_paper_varying_vx+{v_mps:.2f}_vz+0.00")
 
 
 PATH_TEST = ("path:\n  - hover: 2\n  - to: [0.2, 0.0, 0.0]\n    speed: 0.3\n  - hover: 2\n"

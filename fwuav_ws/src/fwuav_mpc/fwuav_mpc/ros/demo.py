@@ -13,6 +13,7 @@ import os
 import sys
 import time
 from datetime import datetime, timezone
+from functools import lru_cache
 from pathlib import Path
 from typing import NamedTuple
 
@@ -175,6 +176,10 @@ def commands_and_status(bag: Path) -> tuple[list, list]:
     return cmds, status
 
 
+#: Orbits by name, each read once per process (a path's analysis asks for one per period and sample row).
+orbit_named = lru_cache(maxsize=256)(load_scenario)
+
+
 def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: str, plan: Plan | None = None) -> list[int]:
     """The periods whose recorded flight (18-vectors X (N, 18), one per substep) is not the flight of
     their command: the command came too late (free-running) and the simulator flew Delta = 0. Each
@@ -192,7 +197,7 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
         knots = by_period[p]
         delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth,
                               rates=sc.delta_rates)
-        kin = sc.kinematics if plan is None else load_scenario(plan.at(p).orbit).kinematics
+        kin = sc.kinematics if plan is None else orbit_named(plan.at(p).orbit).kinematics
         tr = simulate(sc.model, kin, s0, 1, S, delta=delta, t0_s=p * T)
         end = tr.state_at(S).to_vector()[0]
         if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
@@ -273,7 +278,7 @@ def path_errors(X: np.ndarray, S: int, plan: Plan) -> np.ndarray:
     for p in range((len(X) + S - 1) // S):
         ref = plan.at(p)
         if ref.orbit not in rows:
-            rows[ref.orbit] = reference_rows(load_scenario(ref.orbit), S)
+            rows[ref.orbit] = reference_rows(orbit_named(ref.orbit), S)
         sl = slice(p * S, min((p + 1) * S, len(X)))
         out[sl] = tracking_error(X[sl], np.arange(sl.stop - sl.start), rows[ref.orbit], ref.origin_m).weighted
     return out

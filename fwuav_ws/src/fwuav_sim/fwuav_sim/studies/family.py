@@ -17,8 +17,7 @@ import yaml
 from fwuav_sim.path import PathError
 from fwuav_sim.scenario import REFERENCE, SCENARIO_DIR, load_scenario
 from fwuav_sim.studies.hover import HoverProblem, vector_from
-from fwuav_sim.studies.multistart import orbit_document
-from fwuav_sim.studies.orbits import Continuation, continuation, orbit_record
+from fwuav_sim.studies.orbits import Continuation, continuation, velocity_orbit_document
 
 FAMILY_DIR = SCENARIO_DIR / "family"
 #: Velocities of two orbits are the same when they differ by less than this [m/s].
@@ -102,9 +101,7 @@ class Family:
                             f"{[s.velocity_mps for s in steps if s.genuine][-1:] or start_v.tolist()} m/s")
         r = steps[-1].result
         final = replace(problem, velocity_mps=tuple(float(c) for c in v))
-        doc = {**orbit_document(final, r, {"continuation_from": Path(start).stem, "fixed": dict(problem.fixed)}),
-               "mean_velocity": [float(c) for c in v]}
-        doc["orbit"].update(orbit_record(final, r))
+        doc, _ = velocity_orbit_document(final, r, {"continuation_from": Path(start).stem, "fixed": dict(problem.fixed)})
         out = cache_dir() / orbit_name(v)
         out.parent.mkdir(parents=True, exist_ok=True)
         tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")

@@ -167,6 +167,20 @@ def orbit_file_name(variant: str, abdomen: str, v) -> str:
     return f"orbit_{variant}_{abdomen}_vx{v[0]:+.2f}_vz{v[2]:+.2f}.yaml"
 
 
+def velocity_orbit_document(problem: HoverProblem, r: StartResult, provenance: dict) -> tuple[dict, dict]:
+    """The scenario document of an orbit found for ``problem`` (orbit_document, with ``mean_velocity`` when
+    it moves and the orbit_record fields in its orbit block) and that record: what ./fwuav orbit and the
+    path family write."""
+    from fwuav_sim.studies.multistart import orbit_document
+
+    record = orbit_record(problem, r)
+    doc = orbit_document(problem, r, provenance)
+    if any(problem.velocity_mps):
+        doc = {**doc, "mean_velocity": [float(c) for c in problem.velocity_mps]}
+    doc["orbit"].update(record)
+    return doc, record
+
+
 def orbit_record(problem: HoverProblem, r: StartResult) -> dict:
     """What an orbit file records besides the optimizer's fields: mean velocity, displacement per period,
     Floquet multipliers (moduli and the complex values), mechanical power, the bounds that are active."""
@@ -229,7 +243,6 @@ def main(args) -> int:
     from fwuav_sim.outputs import OutputError, check_new_file, check_outputs
     from fwuav_sim.scenario import ScenarioError, load_scenario
     from fwuav_sim.studies.hover import vector_from
-    from fwuav_sim.studies.multistart import orbit_document
 
     targets = [tuple(float(c) for c in v) for v in args.velocity]
     try:
@@ -297,13 +310,9 @@ def main(args) -> int:
                 r = last.result
             else:  # the start is the target itself: its refinement check and record
                 r = solve_start(problem, x, 0, max_iterations=1)
-            record = orbit_record(problem, r)
-            doc = orbit_document(problem, r, {"continuation_from": name, "steps": len(steps),
-                                              "step_mps": budget.step, "trust": budget.trust,
-                                              "fixed": dict(base.fixed)})
-            if any(v):
-                doc = {**doc, "mean_velocity": list(v)}
-            doc["orbit"].update(record)
+            doc, record = velocity_orbit_document(problem, r, {"continuation_from": name, "steps": len(steps),
+                                                               "step_mps": budget.step, "trust": budget.trust,
+                                                               "fixed": dict(base.fixed)})
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text(f"# Orbit from ./fwuav orbit (variant {base.variant}, abdomen {base.abdomen}, mean "
                             f"velocity {list(v)} m/s NED); J = {r.J:.6f}\n" + yaml.safe_dump(doc, sort_keys=False))
