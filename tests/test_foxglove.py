@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 JS = Path(__file__).resolve().parent / "foxglove"
 S = 100  # substeps per period
 TOPICS = {"/clock", "/fwuav/simulator_info", "/fwuav/body_state", "/fwuav/boundary_state", "/fwuav/odometry",
-          "/fwuav/wing_state", "/fwuav/diagnostics", "/fwuav/markers", "/fwuav/tracking_error"}
+          "/fwuav/wing_state", "/fwuav/diagnostics", "/fwuav/markers", "/fwuav/tracking_error", "/tf", "/tf_static"}
 CLOSED_LOOP = TOPICS | {"/fwuav/command", "/fwuav/controller_status"}
 
 

@@ -348,4 +348,5 @@ def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, 
     streams = ["/clock", "/fwuav/body_state", "/fwuav/diagnostics", "/fwuav/odometry", "/fwuav/wing_state",
                "/fwuav/tracking_error"]
     assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods,
-                      "/fwuav/boundary_state": periods + 1, "/fwuav/simulator_info": 1}, counts
+                      "/fwuav/boundary_state": periods + 1, "/fwuav/simulator_info": 1,
+                      "/tf": periods * S + 1 + periods, "/tf_static": 1}, counts  # /tf: + the joints' at row 0

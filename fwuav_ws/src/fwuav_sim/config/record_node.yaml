@@ -9,8 +9,8 @@ fwuav_recorder:
   ros__parameters:
     # bag directory to create (must not exist or be empty) (a string)
     output: ""
-    # record every topic whose name starts with one of these (a list of strings)
-    prefixes: ["/fwuav/", "/clock"]
+    # record every topic whose name starts with one of these; a prefix without a leading / is in the recorder's namespace (fwuav/ under __ns:=/uav1 is /uav1/fwuav/) (a list of strings)
+    prefixes: ["fwuav/", "/clock", "/tf", "/tf_static"]
     # log time of each message: clock (last /clock, simulation time) | wall (a string)
     time_source: clock
     # close an MCAP chunk at this uncompressed size [bytes] (an integer in [1024, 1073741824])

@@ -41,3 +41,7 @@ fwuav_sim:
     wait_for_subscribers: 0
     # longest wait for those subscribers [s] (a number in [0, 3600])
     startup_timeout_s: 10.0
+    # prefix of this vehicle's TF frame names (e.g. uav1/); auto: the node's namespace (/uav1 -> uav1/, none at the root); docs/ros2.md, Frames (a string)
+    frame_prefix: auto
+    # publish /clock (simulation time); false for all but one simulator of a graph (true or false)
+    publish_clock: true

@@ -43,11 +43,44 @@ TOPICS: dict[str, Topic] = {
     "clock": Topic("/clock", "rosgraph_msgs/msg/Clock"),
     "simulator_info": Topic("fwuav/simulator_info", "fwuav_msgs/msg/SimulatorInfo"),
     "path": Topic("fwuav/path", "nav_msgs/msg/Path"),  # a path's reference track (the controller node's plan)
+    "tf": Topic("/tf", "tf2_msgs/msg/TFMessage"),  # every vehicle's moving frames (Frames)
+    "tf_static": Topic("/tf_static", "tf2_msgs/msg/TFMessage"),  # and its fixed ones
 }
 #: The controller node's service for a new path (fwuav_msgs/srv/SetPath, docs/maneuvers.md).
 SET_PATH_SERVICE = "fwuav/set_path"
 INERTIAL_FRAME = "fwuav_ned"  #: north-east-down inertial frame I
-BODY_FRAME = "fwuav_body"
+BODY_FRAME = "fwuav_body"  #: the paper's body frame b: forward, right, down (FRD)
+#: /tf and /tf_static (tf2_msgs/msg/TFMessage): absolute, one tree for every vehicle; a vehicle's frames
+#: carry its frame prefix (docs/ros2.md, "Frames").
+WORLD_FRAME = "world"  #: ENU (REP 103), shared by every vehicle: RViz's and Foxglove's fixed frame
+
+
+class Frames(NamedTuple):
+    """The TF frames of one vehicle (REP 103/105): ``odom`` (ENU, child of the world; the simulator's
+    odometry is exact, so odom = world), the paper's NED inertial frame under it, the FRD body, the FLU
+    ``base_link`` and the three appendages (their frames of Q_R, Q_L, Q_A at the joints mu_i)."""
+
+    world: str
+    odom: str
+    ned: str
+    body: str
+    base_link: str
+    wing_right: str
+    wing_left: str
+    abdomen: str
+
+
+def frames(prefix: str = "") -> Frames:
+    """The frames of a vehicle whose frame names start with ``prefix`` (e.g. 'uav1/'); the world is shared."""
+    return Frames(WORLD_FRAME, *(prefix + n for n in ("odom", INERTIAL_FRAME, BODY_FRAME, "base_link", "wing_right",
+                                                      "wing_left", "abdomen")))
+
+
+def frame_prefix(namespace: str) -> str:
+    """A node namespace's frame prefix: '/uav1' -> 'uav1/', '/' -> '' (as robot_state_publisher's
+    frame_prefix is set per robot)."""
+    ns = namespace.strip("/")
+    return f"{ns}/" if ns else ""
 
 STREAM_QOS = Qos(reliable=True, transient_local=False, depth=1000)
 LATCHED_QOS = Qos(reliable=True, transient_local=True, depth=1)
@@ -57,9 +90,11 @@ LATCHED_QOS = Qos(reliable=True, transient_local=True, depth=1)
 COMMAND_QOS = Qos(reliable=True, transient_local=True, depth=8)
 LATCHED = ("markers", "command", "controller_status", "simulator_info", "path")
 QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for key in TOPICS}
-QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS)
+QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
+           tf=Qos(reliable=True, transient_local=False, depth=100),  # as tf2_ros' TransformBroadcaster
+           tf_static=Qos(reliable=True, transient_local=True, depth=1))  # as its StaticTransformBroadcaster
 #: What the recorder records by default: every topic under these prefixes.
-RECORD_PREFIXES = ["/fwuav/", "/clock"]
+RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]
 
 
 def topic(key: str) -> str:

@@ -129,3 +129,15 @@ def test_existing_bag_is_not_overwritten(tmp_path):
     write_clock_bag(bag, 3)
     with pytest.raises(BagError, match="exists and is not empty"):
         BagWriter(bag)
+
+
+def test_a_packed_message_record_is_the_mcap_librarys():
+    """bag._message_record (struct, the recorder's hot path) gives the bytes of mcap's own Message record."""
+    from mcap.records import Message
+
+    from fwuav_sim.bag import _message_record, _record
+
+    for channel, seq, log_ns, pub_ns, data in ((1, 0, 0, 0, b""), (7, 12345, 1_700_000_000_123_456_789,
+                                                                    1_700_000_000_000_000_001, bytes(range(200)))):
+        assert _message_record(channel, seq, log_ns, pub_ns, data) == _record(
+            Message(channel_id=channel, sequence=seq, log_time=log_ns, publish_time=pub_ns, data=data))

@@ -46,7 +46,8 @@ def body_step(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, state:
 
 def diagnostics_at(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, state: BodyState,
                    delta: DeltaSchedule | None = None) -> dict[str, np.ndarray]:
-    """Energy, joint torques and powers, wing loads and angles at (t, state), each (B, ...)."""
+    """Energy, joint torques and powers, wing loads and angles, and the joints' attitudes Q (B, 3, 3, 3)
+    (Q_R, Q_L, Q_A: appendage frame -> body, paper §3.1) at (t, state), each (B, ...)."""
     red, joints = accelerations(model, kin, t, state, delta, with_torques=True)
     B = state.batch
     euler = lambda a: np.stack([a.phi.value, a.theta.value, a.psi.value], 1) * np.ones((B, 1))  # noqa: E731
@@ -58,6 +59,7 @@ def diagnostics_at(model: FlightModel, kin: FlappingKinematics, t: np.ndarray, s
         "M_R": red.loads.M[:, 0], "M_L": red.loads.M[:, 1],
         "euler_R": euler(joints.right), "euler_L": euler(joints.left),
         "theta_A": joints.theta_A.value * np.ones(B),
+        "Q": np.broadcast_to(joints.Q, (B, 3, 3, 3)),
     }
 
 

@@ -4,20 +4,23 @@ the only translation layer between ROS and the no-ROS core. Names, types and QoS
 from __future__ import annotations
 
 import importlib
+from functools import lru_cache
 
 import numpy as np
 from builtin_interfaces.msg import Time
 from fwuav_msgs.msg import (BodyState, ControllerStatus, Diagnostics, SimulatorInfo, TrackingError,
                             WingKinematicsCommand, WingState)
-from geometry_msgs.msg import Point, PoseStamped, Vector3
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Vector3
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as NavPath
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import ColorRGBA, Header
+from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
 
 from fwuav_sim import topics
+from fwuav_sim.ros import cdr
 from fwuav_sim.geometry import Butterfly, Ellipsoid
 from fwuav_sim.model.lie import quaternion_xyzw
 from fwuav_sim.model.state import BodyState as ModelBodyState
@@ -26,7 +29,8 @@ from fwuav_sim.tracking import tracking_error
 
 _CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
-            "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath}
+            "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath,
+            "tf": TFMessage, "tf_static": TFMessage}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -79,122 +83,157 @@ def _v3(a) -> Vector3:
     return Vector3(x=float(a[0]), y=float(a[1]), z=float(a[2]))
 
 
-def _set3(v: Vector3 | Point, a) -> None:
-    v.x, v.y, v.z = a
+@lru_cache(maxsize=None)
+def _layout(key: str, frame_id: str, child_frame_id: str = "", edges: tuple[tuple[str, str], ...] = ()) -> cdr.Layout:
+    """The CDR layout of topic ``key``'s message with its frame ids (tf: one transform per (parent, child) edge)."""
+    if key == "tf":
+        constants = {"transforms": len(edges)}
+        for i, (parent, child) in enumerate(edges):
+            constants.update({f"transforms[{i}].header.frame_id": parent, f"transforms[{i}].child_frame_id": child})
+        return cdr.layout(TFMessage, constants)
+    constants = {} if key == "clock" else {"header.frame_id": frame_id}
+    if key == "odometry":
+        constants["child_frame_id"] = child_frame_id
+    return cdr.layout(_CLASSES[key], constants)
+
+
+def _vec(table: np.ndarray, field: str, a: np.ndarray, names: str = "xyz") -> None:
+    """Columns field.x, field.y, field.z (or ``names``) of a table from the columns of ``a`` (n, len(names))."""
+    for k, c in enumerate(names):
+        table[f"{field}.{c}" if field else c] = a[:, k]
+
+
+def _stamp(table: np.ndarray, field: str, t_s: np.ndarray) -> None:
+    table[f"{field}.sec"], table[f"{field}.nanosec"] = cdr.stamp_columns(t_s)
 
 
 class SampleMessages:
-    """The per-substep messages of one PeriodSamples, built by row.
-
-    One message object per type is filled in place for each row: publish() serializes at once, so
-    reuse is safe, and it avoids building every nested default message anew (the hot path of the
-    simulator node: five messages per substep). Arrays are turned into lists once per period.
+    """The per-substep messages of one PeriodSamples, every row of every topic serialized at once
+    (ros/cdr.py): ``rows[key][row]`` is the CDR of topic ``key``'s message at that row, ready for
+    ``Publisher.publish``. Keys: clock, body_state, odometry, tf_body (the body's transform), and with
+    the full diagnostics of a flown period wing_state, diagnostics, tf_joints (the appendages' transforms)
+    and tf (the body's and the appendages' in one /tf message: one message a substep), and
+    tracking_error with a reference. Row S (the next boundary) is substep 0 of the next period.
     """
 
     def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None,
-                 displacement_m: np.ndarray | None = None, origin_m: np.ndarray | None = None) -> None:
+                 displacement_m: np.ndarray | None = None, origin_m: np.ndarray | None = None,
+                 frames: topics.Frames = topics.frames(), mu_m: np.ndarray | None = None) -> None:
         """X_ref (S, 18): the reference's rows, if any; displacement_m (3,): how far it moves in a period
         (v T of an orbit of mean velocity v; None: hover); origin_m (3,): where its period starts (a path's;
         None: period_index x displacement_m). Row S, the next boundary, is measured against the reference's
-        end (origin + displacement)."""
-        self.s = samples
-        self.S = substeps_per_period
-        self.tracking = None  # the rows' tracking errors against X_ref (S, 18), if given
+        end (origin + displacement). frames: the vehicle's TF frames; mu_m (3, 3): the joints mu_R, mu_L,
+        mu_A in the body frame [m] (the appendages' frame origins; needed for tf_joints)."""
+        self.s, self.S = samples, substeps_per_period
+        st, d = samples.state, samples.diagnostics
+        t = np.asarray(samples.t, dtype=float)
+        n = len(t)
+        rows = np.arange(n)
+        period = np.where(rows < self.S, samples.period_index, samples.period_index + 1)
+        substep = np.where(rows < self.S, rows, 0)
+        self.rows: dict[str, list[bytes]] = {}
+
+        def table(key: str, frame_id: str = frames.ned, **kw) -> np.ndarray:  # kw: _layout's
+            tab = cdr.rows(_layout(key, frame_id, **kw), n)
+            if key != "clock" and key != "tf":
+                _stamp(tab, "header.stamp", t)
+            if "time_s" in tab.dtype.names:
+                tab["time_s"], tab["period_index"], tab["substep_index"] = t, period, substep
+            return tab
+
+        clock = table("clock")
+        _stamp(clock, "clock", t)
+        self.rows["clock"] = cdr.messages(clock)
+
+        body = table("body_state")
+        body["substeps_per_period"] = self.S
+        _vec(body, "position", st.x)
+        body["attitude"] = np.swapaxes(st.R, -1, -2).reshape(n, 9)  # column-major
+        _vec(body, "velocity", st.x_dot)
+        _vec(body, "angular_velocity", st.Omega)
+        body["energy"] = d["E"]
+        self.rows["body_state"] = cdr.messages(body)
+
+        q = quaternion_xyzw(st.R)
+        odom = table("odometry", child_frame_id=frames.body)  # pose in I, twist in the body frame (nav_msgs)
+        _vec(odom, "pose.pose.position", st.x)
+        _vec(odom, "pose.pose.orientation", q, "xyzw")
+        _vec(odom, "twist.twist.linear", np.einsum("nji,nj->ni", st.R, st.x_dot))  # R^T x_dot
+        _vec(odom, "twist.twist.angular", st.Omega)
+        self.rows["odometry"] = cdr.messages(odom)
+
+        body_edge = ((frames.ned, frames.body),)
+        tf = table("tf", edges=body_edge)
+        self._body_transform(tf, 0, t, st.x, q)
+        self.rows["tf_body"] = cdr.messages(tf)
+
         if X_ref is not None:
-            rows = np.arange(len(samples.t))
             disp = np.zeros(3) if displacement_m is None else np.asarray(displacement_m, dtype=float)
             start = samples.period_index * disp if origin_m is None else np.asarray(origin_m, dtype=float)
-            origin = start[None] + (rows // substeps_per_period)[:, None] * disp[None] if np.any(start) or np.any(disp) \
-                else None
-            e = tracking_error(samples.state.to_vector(), rows % substeps_per_period, X_ref, origin)
-            self.tracking = [a.tolist() for a in e]
-            self._error = TrackingError()
-            self._error.header.frame_id = INERTIAL_FRAME
-        st, d = samples.state, samples.diagnostics
-        self.t = samples.t.tolist()
-        self.stamps = [stamp(t) for t in self.t]
-        self.x, self.x_dot, self.Omega = st.x.tolist(), st.x_dot.tolist(), st.Omega.tolist()
-        self.R_flat = np.swapaxes(st.R, -1, -2).reshape(-1, 9).tolist()  # column-major
-        self.v_body = np.einsum("nji,nj->ni", st.R, st.x_dot).tolist()  # R^T x_dot
-        self.q = quaternion_xyzw(st.R).tolist()
-        self.d = {k: np.asarray(v).tolist() for k, v in d.items()}
-        self._clock = Clock()
-        self._body = BodyState(substeps_per_period=self.S)
-        self._body.header.frame_id = INERTIAL_FRAME
-        self._odom = Odometry(child_frame_id=BODY_FRAME)
-        self._odom.header.frame_id = INERTIAL_FRAME
-        self._wing = WingState()
-        self._wing.header.frame_id = BODY_FRAME
-        self._diag = Diagnostics()
-        self._diag.header.frame_id = BODY_FRAME
+            origin = start[None] + (rows // self.S)[:, None] * disp[None] if np.any(start) or np.any(disp) else None
+            pos, att, vel, omega, weighted = tracking_error(st.to_vector(), rows % self.S, X_ref, origin)
+            err = table("tracking_error")
+            for field, a in (("position_error", pos), ("attitude_error", att), ("velocity_error", vel),
+                             ("angular_velocity_error", omega)):
+                _vec(err, field, a)
+            err["weighted_error"] = weighted
+            self.rows["tracking_error"] = cdr.messages(err)
 
-    def indices(self, row: int) -> tuple[int, int]:
-        """(period_index, substep_index) of a row; row S is substep 0 of the next period."""
-        return (self.s.period_index, row) if row < self.S else (self.s.period_index + 1, 0)
+        if "euler_R" not in d:  # a boundary's samples: the state and energy only
+            return
+        wing = table("wing_state", frame_id=frames.body)
+        _vec(wing, "", d["euler_R"], ("phi_r", "theta_r", "psi_r"))
+        _vec(wing, "", d["euler_L"], ("phi_l", "theta_l", "psi_l"))
+        wing["theta_a"] = d["theta_A"]
+        self.rows["wing_state"] = cdr.messages(wing)
 
-    def clock(self, row: int) -> Clock:
-        self._clock.clock = self.stamps[row]
-        return self._clock
+        diag = table("diagnostics", frame_id=frames.body)
+        tau = np.asarray(d["tau"])
+        for k, field in enumerate(("torque_right", "torque_left", "torque_abdomen")):
+            _vec(diag, field, tau[:, 3 * k:3 * k + 3])
+        _vec(diag, "", d["power"], ("power_right", "power_left", "power_abdomen"))
+        for field, key in (("aero_force_right", "F_R"), ("aero_force_left", "F_L"), ("aero_moment_right", "M_R"),
+                           ("aero_moment_left", "M_L")):
+            _vec(diag, field, d[key])
+        self.rows["diagnostics"] = cdr.messages(diag)
 
-    def body_state(self, row: int) -> BodyState:
-        m = self._body
-        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
-        m.period_index, m.substep_index = self.indices(row)
-        _set3(m.position, self.x[row])
-        m.attitude = self.R_flat[row]
-        _set3(m.velocity, self.x_dot[row])
-        _set3(m.angular_velocity, self.Omega[row])
-        m.energy = self.d["E"][row]
-        return m
+        if mu_m is not None:  # the appendages' transforms alone (row 0: after the boundary's body) and with the body's
+            joint_edges = tuple((frames.body, c) for c in (frames.wing_right, frames.wing_left, frames.abdomen))
+            Q = np.asarray(d["Q"])
+            for key, edges in (("tf_joints", joint_edges), ("tf", body_edge + joint_edges)):
+                tab = table("tf", edges=edges)
+                first = len(edges) - 3
+                if first:
+                    self._body_transform(tab, 0, t, st.x, q)
+                for i in range(3):
+                    f = f"transforms[{first + i}]"
+                    _stamp(tab, f"{f}.header.stamp", t)
+                    _vec(tab, f"{f}.transform.translation", np.broadcast_to(mu_m[i], (n, 3)))
+                    _vec(tab, f"{f}.transform.rotation", quaternion_xyzw(Q[:, i]), "xyzw")
+                self.rows[key] = cdr.messages(tab)
 
-    def tracking_error(self, row: int) -> TrackingError | None:
-        """The tracking error of a row against the reference (None without one)."""
-        if self.tracking is None:
-            return None
-        m, (pos, att, vel, omega, weighted) = self._error, (a[row] for a in self.tracking)
-        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
-        m.period_index, m.substep_index = self.indices(row)
-        _set3(m.position_error, pos)
-        _set3(m.attitude_error, att)
-        _set3(m.velocity_error, vel)
-        _set3(m.angular_velocity_error, omega)
-        m.weighted_error = weighted
-        return m
+    @staticmethod
+    def _body_transform(tab: np.ndarray, i: int, t: np.ndarray, x_m: np.ndarray, q_xyzw: np.ndarray) -> None:
+        """Transform i of a tf table: the body in the NED frame (position x [m], attitude R as a quaternion)."""
+        f = f"transforms[{i}]"
+        _stamp(tab, f"{f}.header.stamp", t)
+        _vec(tab, f"{f}.transform.translation", x_m)
+        _vec(tab, f"{f}.transform.rotation", q_xyzw, "xyzw")
 
-    def odometry(self, row: int) -> Odometry:
-        """Pose of the body in I; twist in the body frame (child frame), as nav_msgs specifies."""
-        m = self._odom
-        m.header.stamp = self.stamps[row]
-        _set3(m.pose.pose.position, self.x[row])
-        o = m.pose.pose.orientation
-        o.x, o.y, o.z, o.w = self.q[row]
-        _set3(m.twist.twist.linear, self.v_body[row])
-        _set3(m.twist.twist.angular, self.Omega[row])
-        return m
 
-    def wing_state(self, row: int) -> WingState:
-        m, d = self._wing, self.d
-        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
-        m.period_index, m.substep_index = self.indices(row)
-        m.phi_r, m.theta_r, m.psi_r = d["euler_R"][row]
-        m.phi_l, m.theta_l, m.psi_l = d["euler_L"][row]
-        m.theta_a = d["theta_A"][row]
-        return m
-
-    def diagnostics(self, row: int) -> Diagnostics:
-        m, d = self._diag, self.d
-        m.header.stamp, m.time_s = self.stamps[row], self.t[row]
-        m.period_index, m.substep_index = self.indices(row)
-        tau = d["tau"][row]
-        _set3(m.torque_right, tau[0:3])
-        _set3(m.torque_left, tau[3:6])
-        _set3(m.torque_abdomen, tau[6:9])
-        m.power_right, m.power_left, m.power_abdomen = d["power"][row]
-        _set3(m.aero_force_right, d["F_R"][row])
-        _set3(m.aero_force_left, d["F_L"][row])
-        _set3(m.aero_moment_right, d["M_R"][row])
-        _set3(m.aero_moment_left, d["M_L"][row])
-        return m
+def static_transforms(frames: topics.Frames, stamp_s: float = 0.0) -> TFMessage:
+    """/tf_static of one vehicle: world -> odom (identity: the simulator's odometry is exact), odom (ENU)
+    -> the NED inertial frame, and the FRD body -> base_link (FLU), REP 103/105."""
+    ned_in_enu = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])  # x_enu = R x_ned
+    flu_in_frd = np.diag([1.0, -1.0, -1.0])  # x_frd = R x_flu
+    out = TFMessage()
+    for parent, child, R in ((frames.world, frames.odom, np.eye(3)), (frames.odom, frames.ned, ned_in_enu),
+                             (frames.body, frames.base_link, flu_in_frd)):
+        ts = TransformStamped(header=Header(stamp=stamp(stamp_s), frame_id=parent), child_frame_id=child)
+        r = ts.transform.rotation
+        r.x, r.y, r.z, r.w = (float(v) for v in quaternion_xyzw(R[None])[0])
+        out.transforms.append(ts)
+    return out
 
 
 def path_message(origins_m: np.ndarray, stamp_s: float) -> NavPath:

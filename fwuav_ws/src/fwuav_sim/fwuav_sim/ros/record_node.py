@@ -25,7 +25,8 @@ from fwuav_sim.ros.runtime import Param
 
 PARAMS = [
     Param("output", "", "bag directory to create (must not exist or be empty)"),
-    Param("prefixes", topics.RECORD_PREFIXES, "record every topic whose name starts with one of these"),
+    Param("prefixes", topics.RECORD_PREFIXES, "record every topic whose name starts with one of these; a "
+          "prefix without a leading / is in the recorder's namespace (fwuav/ under __ns:=/uav1 is /uav1/fwuav/)"),
     Param("time_source", "clock", "log time of each message: clock (last /clock, simulation time) | wall"),
     Param("chunk_bytes", 262144, "close an MCAP chunk at this uncompressed size [bytes]", (1024, 1 << 30)),
     Param("chunk_seconds", 1.0, "close an MCAP chunk at the latest this long after its first message [s]",
@@ -77,7 +78,7 @@ class RecordNode(Node):
             raise ParameterError(f"time_source: must be clock or wall, got {v['time_source']!r}")
         if v["compression"] not in ("lz4", "none"):
             raise ParameterError(f"compression: must be lz4 or none, got {v['compression']!r}")
-        self.prefixes = list(v["prefixes"])
+        self.prefixes = [absolute_prefix(p, self.get_namespace()) for p in v["prefixes"]]
         self.sim_time = v["time_source"] == "clock"
         self.bag = BagWriter(v["output"], chunk_bytes=v["chunk_bytes"], chunk_seconds=v["chunk_seconds"],
                              compression="" if v["compression"] == "none" else v["compression"])
@@ -132,8 +133,19 @@ class RecordNode(Node):
         self.bag.close()
 
 
+def absolute_prefix(prefix: str, namespace: str) -> str:
+    """A topic-name prefix in a node's namespace: 'fwuav/' in '/uav1' is '/uav1/fwuav/'; '/clock' stays."""
+    if prefix.startswith("/"):
+        return prefix
+    return f"{namespace.rstrip('/')}/{prefix}"
+
+
 def _type_name(msg_type) -> str:
     return f"{msg_type.__module__.split('.')[0]}/msg/{msg_type.__name__}"
+
+
+#: How often the recorder looks for a stop request (SIGINT/SIGTERM) [s].
+STOP_POLL_S = 0.1
 
 
 def _executor():
@@ -158,9 +170,11 @@ def main(argv: list[str] | None = None) -> int:
     executor = _executor()
     executor.add_node(node)
     print(f"recording to {node.bag.dir}", flush=True)
+    # spin_once, not spin(): the EventsExecutor's spin() of these wheels runs no timer and ignores
+    # rclpy's shutdown (measured: a 0.5 s timer never fired in 15 s; try_shutdown left it spinning).
     try:
         while not stop.requested:
-            executor.spin_once(timeout_sec=0.1)
+            executor.spin_once(timeout_sec=STOP_POLL_S)
     finally:
         node.close()
         counts = node.bag.message_counts()

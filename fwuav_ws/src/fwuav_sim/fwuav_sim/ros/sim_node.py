@@ -17,6 +17,7 @@ import numpy as np
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 
+from fwuav_sim import topics
 from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, butterfly
@@ -53,6 +54,9 @@ PARAMS = [
           "state or the boundary state "
           "(e.g. 1 for a recorder)", (0, 1000)),
     Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]", (0.0, 3600.0)),
+    Param("frame_prefix", "auto", "prefix of this vehicle's TF frame names (e.g. uav1/); auto: the node's "
+          "namespace (/uav1 -> uav1/, none at the root); docs/ros2.md, Frames"),
+    Param("publish_clock", True, "publish /clock (simulation time); false for all but one simulator of a graph"),
 ]
 class Track(NamedTuple):
     """What a period flies and is measured against: the base kinematics (None: the scenario's), the
@@ -67,7 +71,8 @@ class Track(NamedTuple):
 
 #: The longest wait at a period's start for a command already on its way [s] (free-running).
 COMMAND_INTAKE_S = 0.002
-NODE_KEYS = ("scenario", "reference", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s")  # resolved here
+NODE_KEYS = ("scenario", "reference", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s",
+             "frame_prefix", "publish_clock")  # resolved here
 
 
 class SimNode(Node):
@@ -86,9 +91,13 @@ class SimNode(Node):
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
         self.dims = body_dimensions()
+        self.frames = topics.frames(values["frame_prefix"] if values["frame_prefix"] != "auto"
+                                    else topics.frame_prefix(self.get_namespace()))
+        self.mu_m = np.asarray(scenario.model.params.mu_i, dtype=float)  # the appendages' joints [m, body]
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()
-                    if name not in ("command", "controller_status", "path")}  # the controller's
+                    if name not in ("command", "controller_status", "path")  # the controller's
+                    and (name != "clock" or values["publish_clock"])}
         topic, msg_type = ros_io.TOPICS["command"]
         self.command_topic = self.resolve_topic_name(topic)
         self.create_subscription(msg_type, topic, self._on_command, ros_io.QOS["command"])
@@ -100,6 +109,7 @@ class SimNode(Node):
         self.references: dict[int, Track | None] = {}  # period -> the orbit its command named
         self.track = Track(None, self.X_ref, self.displacement_m, None)  # what the next boundary is measured against
         self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
+        self.pub["tf_static"].publish(ros_io.static_transforms(self.frames))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
 
@@ -153,6 +163,10 @@ class SimNode(Node):
         o = msg.reference_origin
         return self.orbits[msg.reference]._replace(origin_m=np.array([o.x, o.y, o.z]))
 
+    def _messages(self, samples, track: Track) -> ros_io.SampleMessages:
+        return ros_io.SampleMessages(samples, self.settings.substeps_per_period, *track[1:], frames=self.frames,
+                                     mu_m=self.mu_m)
+
     def _command_publishers(self) -> int:
         return self.count_publishers(self.command_topic)
 
@@ -175,9 +189,9 @@ class SimNode(Node):
             return
         self._spin_for(self.startup_timeout_s, lambda: self.state_subscribers() >= self.wait_subscribers, stop)
         if self.state_subscribers() < self.wait_subscribers:
-            topics = f"{self.pub['body_state'].topic_name} or {self.pub['boundary_state'].topic_name}"
+            names = f"{self.pub['body_state'].topic_name} or {self.pub['boundary_state'].topic_name}"
             self.get_logger().warning(f"only {self.state_subscribers()} of {self.wait_subscribers} subscribers on "
-                                      f"{topics} after {self.startup_timeout_s:g} s: starting anyway")
+                                      f"{names} after {self.startup_timeout_s:g} s: starting anyway")
         self._spin_for(node_runtime.MATCH_GRACE_S, stop=stop)  # the subscribers match this writer too
 
     def wait_for_controller(self, stop) -> bool:
@@ -191,7 +205,8 @@ class SimNode(Node):
         delivered is taken first (COMMAND_INTAKE_S at most): behind its pace the node publishes the
         period's samples without serving callbacks in between, and one spin_once(0) does not always
         take a waiting message."""
-        self._spin_for(COMMAND_INTAKE_S, lambda: self.lockstep.has(period), stop)
+        if self._command_publishers() > 0:  # none: no command can be on its way
+            self._spin_for(COMMAND_INTAKE_S, lambda: self.lockstep.has(period), stop)
         if self.lockstep.must_wait(period, self._command_publishers()):
             self._spin_for(self.settings.command_timeout_s, lambda: self.lockstep.has(period), stop)
             if stop.requested:
@@ -200,20 +215,29 @@ class SimNode(Node):
         return self._log(verdict), verdict.knots
 
     # -- publishing --------------------------------------------------------------------------
-    def publish_state(self, msgs: ros_io.SampleMessages, row: int) -> None:
-        self.pub["clock"].publish(msgs.clock(row))
-        body = msgs.body_state(row)
-        self.pub["body_state"].publish(body)
-        if body.substep_index == 0:  # a period boundary: what a controller subscribes to
-            self.pub["boundary_state"].publish(body)
-        self.pub["odometry"].publish(msgs.odometry(row))
-        error = msgs.tracking_error(row)
-        if error is not None:
-            self.pub["tracking_error"].publish(error)
+    def publish_state(self, msgs: ros_io.SampleMessages, row: int, tf: bool = True) -> None:
+        """The body's messages of a row (already serialized: SampleMessages); its transform on /tf if ``tf``
+        (else publish_joints sends it with the appendages')."""
+        rows, pub = msgs.rows, self.pub
+        if "clock" in pub:
+            pub["clock"].publish(rows["clock"][row])
+        body = rows["body_state"][row]
+        pub["body_state"].publish(body)
+        if row % msgs.S == 0:  # a period boundary (row 0, or row S: the next one): what a controller subscribes to
+            pub["boundary_state"].publish(body)
+        pub["odometry"].publish(rows["odometry"][row])
+        if tf:
+            pub["tf"].publish(rows["tf_body"][row])
+        if "tracking_error" in rows:
+            pub["tracking_error"].publish(rows["tracking_error"][row])
 
-    def publish_joints(self, msgs: ros_io.SampleMessages, row: int) -> None:
-        self.pub["wing_state"].publish(msgs.wing_state(row))
-        self.pub["diagnostics"].publish(msgs.diagnostics(row))
+    def publish_joints(self, msgs: ros_io.SampleMessages, row: int, with_body: bool = True) -> None:
+        """The wings' and abdomen's messages of a row, with the body's transform in the same /tf message
+        if ``with_body``."""
+        rows, pub = msgs.rows, self.pub
+        pub["wing_state"].publish(rows["wing_state"][row])
+        pub["diagnostics"].publish(rows["diagnostics"][row])
+        pub["tf"].publish(rows["tf" if with_body else "tf_joints"][row])
 
     def publish_markers(self) -> None:
         s = self.session
@@ -236,7 +260,7 @@ class SimNode(Node):
             p = self.session.period_index
             if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
                 self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
-            self.publish_state(ros_io.SampleMessages(boundary_samples(self.session), S, *self.track[1:]), 0)
+            self.publish_state(self._messages(boundary_samples(self.session), self.track), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
             if not go:
@@ -250,14 +274,14 @@ class SimNode(Node):
                 ref = self.track  # on a path without this period's command: its reference flies on (Delta = 0)
             samples = self.session.fly_period(knots, None if ref is None else ref.kinematics)
             track = Track(None, self.X_ref, self.displacement_m, None) if ref is None else ref
-            msgs = ros_io.SampleMessages(samples, S, *track[1:])
+            msgs = self._messages(samples, track)
             self.track = track if track.origin_m is None else track._replace(origin_m=track.origin_m + track.displacement_m)
             last = (msgs, samples)
-            self.publish_joints(msgs, 0)
+            self.publish_joints(msgs, 0, with_body=False)  # the body's transform went with the boundary
             for row in range(1, min(S, samples.n_valid)):
                 if pace > 0:
                     self._spin_for(wall0 + (samples.t[row] - t_start) / pace - time.monotonic(), stop=stop)
-                self.publish_state(msgs, row)
+                self.publish_state(msgs, row, tf=False)
                 self.publish_joints(msgs, row)
             if samples.status is not None:
                 self.get_logger().error(f"simulation stopped: {samples.status}")
@@ -265,7 +289,7 @@ class SimNode(Node):
                 return 1
         if last is not None and self.session.period_index == last[1].period_index + 1:
             msgs = last[0]
-            self.publish_state(msgs, S)  # the final boundary, with the last period's Delta
+            self.publish_state(msgs, S, tf=False)  # the final boundary, with the last period's Delta
             self.publish_joints(msgs, S)
         flown, wall = self.session.period_index - p_start, time.monotonic() - wall0
         self.get_logger().info(f"done: {flown} periods, t = {self.session.period_start_s:.6g} s, in {wall:.3f} s wall "
