@@ -1,6 +1,7 @@
 # fwuav on the official ROS 2 Kilted image (Ubuntu 24.04, Python 3.12): the system's ROS 2, no venv,
 # no PyPI wheels. ./fwuav sees the sourced installation (ROS_DISTRO set, rclpy importable) and builds
-# with its colcon; the image runs the README's test command. Not exercised by CI (see README.md).
+# with its colcon; the image's command flies the closed loop with ros2 launch (the tests: see README.md).
+# Not exercised by CI (see README.md).
 FROM ros:kilted-ros-base
 
 WORKDIR /fwuav
@@ -20,4 +21,5 @@ RUN pip3 install --break-system-packages numba==0.68.1 mcap==1.6.0 mcap-ros2-sup
 
 ENV ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
 RUN bash -c '. /opt/ros/"$ROS_DISTRO"/setup.bash && ./fwuav build'
-CMD ["bash", "-c", ". /opt/ros/\"$ROS_DISTRO\"/setup.bash && ./fwuav test"]
+# simulator + real-time MPC + recorder, 10 periods lock-step, the bag in /fwuav/runs/launch (docs/ros2.md)
+CMD ["bash", "-c", ". /opt/ros/\"$ROS_DISTRO\"/setup.bash && . fwuav_ws/install/setup.bash && ros2 launch fwuav_mpc closed_loop.launch.xml periods:=10 bag:=/fwuav/runs/launch"]

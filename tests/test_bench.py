@@ -23,10 +23,12 @@ def test_the_node_section_writes_the_figures_it_prints(tmp_path, ros_env):
     assert list(doc) == ["node"]
     node = doc["node"]
     assert node["periods"] == 2 and len(node["wall_per_period_s"]) == 1 and node["every_message_recorded"] == [True]
-    printed = re.search(r"^median\s+([0-9.]+)\s+([0-9.]+)x$", run.stdout, re.M)
+    printed = re.search(r"^median\s+([0-9.]+)\s+([0-9.]+)x\s+([0-9.]+)x$", run.stdout, re.M)
     assert printed, run.stdout
     assert float(printed.group(1)) == round(node["median_wall_per_period_s"], 4)
     assert float(printed.group(2)) == round(node["median_real_time_factor"], 2)
+    assert float(printed.group(3)) == round(node["median_ratio_to_kernel"], 1)
+    assert node["median_ratio_to_kernel"] == node["median_wall_per_period_s"] / node["kernel_wall_per_period_s"]
     assert node["median_real_time_factor"] == node["period_s"] / node["median_wall_per_period_s"]
 
 

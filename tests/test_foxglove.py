@@ -196,7 +196,7 @@ def test_demo_layout_names_what_the_bag_holds(demo_check, demo_run):
         assert i["error"] is None, i
         assert i["messages"] > 0, i
     three_d = doc["configById"]["3D!fwuav"]
-    assert three_d["followTf"] == "fwuav_ned" and set(three_d["topics"]) == {"/fwuav/markers"}
+    assert three_d["followTf"] == "world" and set(three_d["topics"]) == {"/fwuav/markers"}
     assert next(i for i in items if i["panel"] == "3D!fwuav")["schema"] == "visualization_msgs/msg/MarkerArray"
     series = [i for i in items if i["role"] == "series"]
     assert all(i["numeric"] for i in series), [i for i in series if not i["numeric"]]

@@ -1,6 +1,6 @@
 """Every node starts from its shipped params file (share/<package>/config/<node>.yaml, found through
 the ament index as `ros2 pkg prefix --share` would), as real processes over real DDS; whole numbers
-are accepted for decimal parameters, at start-up and when set later (as `ros2 param set` does)."""
+are accepted for decimal parameters at start-up; a later `ros2 param set` is refused (read-only)."""
 from __future__ import annotations
 
 import json
@@ -139,8 +139,10 @@ def test_mpc_node_runs_from_its_params_file_and_takes_whole_numbers_for_decimals
     assert rc == 0, mpc.output()
     assert answer["value"] == 20.0 and answer["type"] == "DOUBLE", answer  # read as 20.0
     assert answer["descriptor_type"] == "DOUBLE" and answer["floating_point_range"] == [[0.01, 3600.0]], answer
-    assert answer["set_successful"] and answer["value_after_set"] == 5.0 and answer["type_after_set"] == "DOUBLE", \
-        answer  # `ros2 param set /fwuav_mpc time_budget_s 5` is converted as well
+    # `ros2 param set /fwuav_mpc time_budget_s 5`: refused, as the node reads it once (it reported success and
+    # changed nothing before; tests/test_read_only_params.py)
+    assert not answer["set_successful"] and "read-only" in answer["set_reason"], answer
+    assert answer["read_only"] and answer["value_after_set"] == 20.0 and answer["type_after_set"] == "DOUBLE", answer
 
 
 def test_bag_qos_metadata_holds_what_discovery_reports(flights):

@@ -2,7 +2,7 @@
 
 usage: param_client.py NODE NAME [SET_VALUE]
 Prints one JSON line: the value and its type, the descriptor's type and ranges, and, with
-SET_VALUE (an integer), the result of setting it and the value read back.
+SET_VALUE (an integer), the result of setting it and the value read back; read_only from the descriptor.
 """
 from __future__ import annotations
 
@@ -39,6 +39,7 @@ def main() -> int:
     out["descriptor_type"] = TYPES.get(d.type, str(d.type))
     out["floating_point_range"] = [[r.from_value, r.to_value] for r in d.floating_point_range]
     out["integer_range"] = [[r.from_value, r.to_value] for r in d.integer_range]
+    out["read_only"] = d.read_only
     if len(sys.argv) > 3:
         result = call(client.set_parameters([Parameter(name, Parameter.Type.INTEGER, int(sys.argv[3]))])).results[0]
         out["set_successful"], out["set_reason"] = result.successful, result.reason

@@ -9,6 +9,7 @@
 
   <!-- Every module the code imports, by its rosdep key (tests/test_packaging.py checks it). -->
   <exec_depend>rclpy</exec_depend>
+  <exec_depend>ros2launch</exec_depend>
   <exec_depend>fwuav_msgs</exec_depend>
   <exec_depend>fwuav_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -12,6 +12,7 @@ setup(
         ("share/ament_index/resource_index/packages", ["resource/" + package_name]),
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/config", glob("config/*.yaml")),  # the node's params file
+        ("share/" + package_name + "/launch", glob("launch/*.launch.xml")),  # ros2 launch fwuav_mpc ...
     ],
     package_data={package_name: ["policies/*.npz", "policies/*.json"]},  # the shipped policy of the learned controller
     include_package_data=True,

@@ -14,6 +14,7 @@ setup(
         ("share/" + package_name + "/scenarios", glob("scenarios/*.yaml")),
         ("share/" + package_name + "/scenarios/family", glob("scenarios/family/*.yaml")),
         ("share/" + package_name + "/config", glob("config/*.yaml")),  # one params file per node
+        ("share/" + package_name + "/launch", glob("launch/*.launch.xml")),  # ros2 launch fwuav_sim ...
     ],
     package_data={package_name: ["config/*.json"]},
     include_package_data=True,

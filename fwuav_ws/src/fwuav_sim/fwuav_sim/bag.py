@@ -126,8 +126,11 @@ def qos_dict(history: str, depth: int, reliability: str, durability: str) -> dic
             "liveliness_lease_duration": dict(QOS_INFINITE), "avoid_ros_namespace_conventions": False}
 
 
-class _Dumper(yaml.SafeDumper):
-    """YAML without anchors/aliases (repeated QoS profiles are written out each time)."""
+class _Dumper(getattr(yaml, "CSafeDumper", yaml.SafeDumper)):
+    """YAML without anchors/aliases (repeated QoS profiles are written out each time); libyaml's emitter where
+    PyYAML has it: metadata.yaml is rewritten after every chunk, and the pure-Python emitter took ~16 ms a
+    rewrite for a closed-loop bag's 13 topics (the recorder's largest cost; AMD EPYC). The same text: a test
+    compares the two."""
 
     def ignore_aliases(self, data) -> bool:
         return True

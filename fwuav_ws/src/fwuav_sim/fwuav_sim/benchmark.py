@@ -18,7 +18,7 @@ from fwuav_sim.model.state import BodyState, make_model
 from fwuav_sim.scenario import load_scenario
 
 
-def _time_period(model, kin, s0, substeps: int, repeats: int, backend: str) -> tuple[float, float]:
+def time_period(model, kin, s0, substeps: int, repeats: int, backend: str) -> tuple[float, float]:
     """Median wall time and median CPU time of this process (all threads) [s] of one period
     through simulate() end to end, after one warm-up. On a shared machine the CPU time is the
     steadier figure: it does not count the time other jobs hold the cores."""
@@ -73,8 +73,8 @@ def model_section(args) -> dict:
     for n in (1, B):
         kin = FlappingKinematics.stack([sc.kinematics] * n)
         s0 = BodyState(*(np.repeat(a, n, axis=0) for a in sc.state0))
-        fast, fast_cpu = _time_period(model, kin, s0, 100, args.repeats, "numba")
-        ref, _ = _time_period(model, kin, s0, 100, args.repeats if n == 1 else max(1, args.repeats // 3), "numpy")
+        fast, fast_cpu = time_period(model, kin, s0, 100, args.repeats, "numba")
+        ref, _ = time_period(model, kin, s0, 100, args.repeats if n == 1 else max(1, args.repeats // 3), "numpy")
         res[n] = (ref, fast, fast_cpu)
         print(f"{n:<14d}{ref * 1e3:>17.2f}{fast * 1e3:>16.3f}{ref / fast:>11.0f}x{n * T / fast:>22.1f}x"
               f"{fast_cpu * 1e3:>20.3f}", flush=True)

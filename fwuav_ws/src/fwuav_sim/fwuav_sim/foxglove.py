@@ -3,8 +3,9 @@
 Import the JSON in Foxglove (Layouts > Import from file) with the bag open. Panels, in the layout
 JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globalVariables`` ...):
 
-- 3D: the butterfly (``/fwuav/markers``, a MarkerArray per period) in the inertial frame
-  ``fwuav_ned``, with a grid in that frame, and a path's reference track (``/fwuav/path``,
+- 3D: the butterfly (``/fwuav/markers``, a MarkerArray per period, in ``fwuav_ned``) seen in the ENU
+  ``world`` frame of the simulator's TF (docs/ros2.md, "Frames and TF": upright, +z up), with a grid in
+  that frame, and a path's reference track (``/fwuav/path``,
   nav_msgs/Path) in a bag that has one (docs/maneuvers.md);
 - Plot: position error x - x_d [m] in ``fwuav_ned`` against the MPC's reference orbit
   (``/fwuav/tracking_error.position_error``, published by the simulator for every sample);
@@ -24,7 +25,7 @@ import json
 from pathlib import Path
 
 from fwuav_sim.model.kinematics import DELTA_NAMES  # the order of WingKinematicsCommand.delta's rows
-from fwuav_sim.topics import INERTIAL_FRAME, topic
+from fwuav_sim.topics import WORLD_FRAME, topic
 
 DEFAULT_KNOTS = 11  # the MPC node's default n_s = 10 intervals
 COLOURS = ("#4e98e2", "#f5774d", "#f7df71", "#61cbff", "#a395e2", "#6bd46b")
@@ -45,8 +46,8 @@ def layout(knots: int = DEFAULT_KNOTS, path: bool = False) -> dict:
     """The layout document; ``knots`` = N_s + 1 values per Delta parameter in a command; ``path``: the 3D
     panel draws /fwuav/path too."""
     three_d = {
-        "foxglovePanelTitle": "butterfly in fwuav_ned (NED: +z is down)",
-        "followTf": INERTIAL_FRAME, "followMode": "follow-position",
+        "foxglovePanelTitle": "butterfly in the world frame (ENU, +z up; TF from the simulator)",
+        "followTf": WORLD_FRAME, "followMode": "follow-position",
         "scene": {"enableStats": False},
         "cameraState": {"distance": 0.35, "perspective": True, "phi": 60, "thetaOffset": 45,
                         "target": [0, 0, 0], "targetOffset": [0, 0, 0], "targetOrientation": [0, 0, 0, 1],
@@ -56,7 +57,7 @@ def layout(knots: int = DEFAULT_KNOTS, path: bool = False) -> dict:
                    **({topic("path"): {"visible": True, "lineWidth": 0.004, "gradient": ["#f5774d", "#f5774d"]}}
                       if path else {})},
         "layers": {"grid": {"layerId": "foxglove.Grid", "instanceId": "grid", "label": "Grid", "visible": True,
-                            "frameId": INERTIAL_FRAME, "size": 0.5, "divisions": 10, "lineWidth": 1,
+                            "frameId": WORLD_FRAME, "size": 0.5, "divisions": 10, "lineWidth": 1,
                             "color": "#248eff", "position": [0, 0, 0], "rotation": [0, 0, 0]}},
     }
     position = _plot("position error x - x_d in fwuav_ned [m]", [

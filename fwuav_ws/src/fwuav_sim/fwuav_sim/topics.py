@@ -91,7 +91,8 @@ COMMAND_QOS = Qos(reliable=True, transient_local=True, depth=8)
 LATCHED = ("markers", "command", "controller_status", "simulator_info", "path")
 QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for key in TOPICS}
 QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
-           tf=Qos(reliable=True, transient_local=False, depth=100),  # as tf2_ros' TransformBroadcaster
+           tf=STREAM_QOS,  # tf2_ros' broadcaster keeps 100; 1000 as the other streams, so a recorder that
+           # falls a period behind loses none (measured: 1 of 1011 lost at 100, under load)
            tf_static=Qos(reliable=True, transient_local=True, depth=1))  # as its StaticTransformBroadcaster
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]

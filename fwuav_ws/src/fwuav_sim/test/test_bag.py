@@ -141,3 +141,16 @@ def test_a_packed_message_record_is_the_mcap_librarys():
                                                                     1_700_000_000_000_000_001, bytes(range(200)))):
         assert _message_record(channel, seq, log_ns, pub_ns, data) == _record(
             Message(channel_id=channel, sequence=seq, log_time=log_ns, publish_time=pub_ns, data=data))
+
+
+def test_metadata_yaml_is_the_same_text_from_libyaml_and_the_python_emitter(tmp_path):
+    """bag._Dumper uses libyaml's emitter for speed; its text is the pure-Python emitter's."""
+    from fwuav_sim.bag import _dump
+
+    class Python(yaml.SafeDumper):
+        def ignore_aliases(self, data) -> bool:
+            return True
+
+    write_clock_bag(tmp_path / "bag", 50)
+    meta = yaml.safe_load((tmp_path / "bag" / "metadata.yaml").read_text())
+    assert _dump(meta) == yaml.dump(meta, Dumper=Python, sort_keys=False, default_flow_style=False)

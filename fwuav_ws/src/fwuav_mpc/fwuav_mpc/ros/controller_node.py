@@ -229,14 +229,14 @@ class ControllerNode(Node):
             plan = self._plan(spec, "path", np.zeros(3) if here is None else here.origin_m, first)
         except PathError as exc:
             response.accepted, response.message = False, str(exc)
-            print(f"{self.label}: path refused: {exc}", flush=True)
+            self.get_logger().warning(f"{self.label}: path refused: {exc}")
             return response
         self.plan, self.path_first = plan, first
         self._publish_path()
         response.accepted, response.first_period = True, first
         response.periods = len(plan.references) - first
         response.message = f"flying {len(spec.segments)} segments from period {first} ({response.periods} periods)"
-        print(f"{self.label}: path accepted: {response.message}", flush=True)
+        self.get_logger().info(f"{self.label}: path accepted: {response.message}")
         return response
 
     def _on_info(self, msg) -> None:
@@ -245,20 +245,22 @@ class ControllerNode(Node):
         for key in CONTRACT:
             theirs = getattr(msg, key)
             if theirs != mine[key] and not (key == "reference" and theirs == ""):
-                print(f"{self.label}: the simulator's {key} is {theirs!r}, this controller's {mine[key]!r} "
-                      f"(set the parameter {key} to match)", flush=True)
+                self.get_logger().warning(f"{self.label}: the simulator's {key} is {theirs!r}, this controller's "
+                                          f"{mine[key]!r} (set the parameter {key} to match)")
         if abs(msg.period_s - self.setup.T_s) > 1e-12 * self.setup.T_s:
-            print(f"{self.label}: the simulator's period is {msg.period_s!r} s, the reference's {self.setup.T_s!r} s: "
-                  f"its knot times will be refused", flush=True)
+            self.get_logger().warning(f"{self.label}: the simulator's period is {msg.period_s!r} s, the reference's "
+                                      f"{self.setup.T_s!r} s: its knot times will be refused")
 
     def _on_boundary(self, msg) -> None:
         state = ros_io.body_state_from_message(msg)
         gap = self.schedule.on_boundary(msg.period_index, msg.time_s, state)
         if gap is not None:
             self.gaps[msg.period_index] = gap
-            print(f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
-                  + (self._why_off(msg.period_index - 1) if gap > PREDICTION_TOL else
-                     f": as predicted, period {msg.period_index - 1} flew its command"), flush=True)
+            line = f"{self.label}: boundary {msg.period_index} is {gap:.3g} (weighted) from its prediction"
+            if gap > PREDICTION_TOL:  # one call site per severity (rclpy's loggers require it)
+                self.get_logger().warning(line + self._why_off(msg.period_index - 1))
+            else:
+                self.get_logger().info(line + f": as predicted, period {msg.period_index - 1} flew its command")
 
     def _why_off(self, period: int) -> str:
         if period not in self.schedule.commands:
@@ -305,11 +307,11 @@ class ControllerNode(Node):
         for command, status, line in answers:
             self.pub["command"].publish(command)
             self.pub["controller_status"].publish(status)
-            print(line, flush=True)
+            self.get_logger().info(line)
 
     def run(self, stop) -> int:
-        print(f"{self.label} ready ({self.spec}{'' if self.spec in BUILT_IN else ', ' + type(self.controller).__name__})",
-              flush=True)
+        self.get_logger().info(f"{self.label} ready ({self.spec}"
+                               f"{'' if self.spec in BUILT_IN else ', ' + type(self.controller).__name__})")
         while not stop.requested:
             self.executor_.spin_once(timeout_sec=0.05)
             answers = []  # one boundary's answers, published together: at the first boundary ahead the
@@ -317,14 +319,14 @@ class ControllerNode(Node):
                 if stop.requested:
                     break
                 if job.state is None:
-                    print(f"{self.label}: period {job.period} not answered ahead: {job.why}", flush=True)
+                    self.get_logger().warning(f"{self.label}: period {job.period} not answered ahead: {job.why}")
                 else:
                     answers.append(self.answer(job.period, job.t0_s, job.state))
             self.publish(answers)
             if self.schedule.done():  # -p periods:=N: the last command was flown (boundary N arrived)
                 node_runtime.drain(self, self.pub.values())  # a recorder keeps the last command and status too
-                print(f"{self.label}: done: answered periods 0-{self.schedule.periods - 1}, and boundary "
-                      f"{self.schedule.periods} arrived", flush=True)
+                self.get_logger().info(f"{self.label}: done: answered periods 0-{self.schedule.periods - 1}, "
+                                       f"and boundary {self.schedule.periods} arrived")
                 return 0
         return 0
 

@@ -22,7 +22,7 @@ import yaml
 
 from fwuav_sim.bag import decoded
 from fwuav_sim.benchmark import load_average
-from fwuav_sim.ros.launch import NodeProcess, loopback_env, own_domain, stop_all
+from fwuav_sim.ros.launch import NodeProcess, log_messages, loopback_env, own_domain, stop_all
 from fwuav_sim.model.kinematics import DeltaSchedule
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState
@@ -128,7 +128,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
         shown, progress = 0, None
         tty = sys.stdout.isatty()
         while sim.running() and not any(ended(p) for p in (rec, mpc)):
-            lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
+            lines = [ln for ln in log_messages(mpc.text()) if ln.startswith("period ")]
             for ln in lines[shown:]:
                 print(("\r" if tty else "") + f"  {ln}", flush=True)
             shown = len(lines)
@@ -149,7 +149,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
             raise NodesEnded(f"sim_node was stopped by {sim.stopped_by()}", ["sim_node"], "", sim.stopped_by())
     finally:
         stop_all(procs)
-    mpc_lines = [ln for ln in mpc.text().splitlines() if ln.startswith("period ")]
+    mpc_lines = [ln for ln in log_messages(mpc.text()) if ln.startswith("period ")]
     for ln in mpc_lines[shown:]:
         print(f"  {ln}")
     return {"sim_rc": sim_rc, "sim_log": (logs / "sim.log").read_text()}
@@ -543,7 +543,7 @@ def interrupted(out: Path, periods: int, phase: str = "flying") -> int:
     in one line what is kept, and mark the folder as an interrupted demo (summary.json), so that a later
     ``-o`` on it says what it holds."""
     logs = [out / "logs" / name for name in ("mpc.log", "controller.log")]  # the controller node's (fly_closed_loop)
-    answered = sum(ln.startswith("period ") for log in logs if log.is_file() for ln in log.read_text().splitlines())
+    answered = sum(ln.startswith("period ") for log in logs if log.is_file() for ln in log_messages(log.read_text()))
     bag = out / "bag"
     (out / "summary.json").write_text(json.dumps({
         "periods": periods, "outcome": "interrupted", "interrupted_while": phase, "periods_answered": answered,

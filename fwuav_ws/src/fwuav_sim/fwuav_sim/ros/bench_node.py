@@ -89,11 +89,19 @@ def node_section(args) -> dict:
 
     from fwuav_sim.scenario import load_scenario
 
-    T = float(load_scenario("hover_abdomen").kinematics.T)
+    from fwuav_sim.benchmark import time_period, load_average, machine
+    from fwuav_sim.model.state import make_model
+
+    sc = load_scenario("hover_abdomen")
+    T = float(sc.kinematics.T)
+    kernel_s, _ = time_period(make_model("paper"), sc.kinematics, sc.state0, 100, 7, "numba")
     n = args.node_periods
+    print(f"\nmachine: {machine()}; load average before: {load_average() or 'unknown'}")
+    print(f"kernel (this run, one trajectory through simulate()): {kernel_s * 1e3:.3f} ms/period "
+          f"({T / kernel_s:.1f}x real time); the node figures below as a multiple of it")
     print(f"\nsim_node (lock-step, no controller: open loop at full speed) + record_node, {n} periods, "
           "100 substeps, every topic published and recorded")
-    print(f"{'run':<32}{'s/period':>16}{'real-time factor':>18}  recorded")
+    print(f"{'run':<32}{'s/period':>16}{'real-time factor':>18}{'x kernel':>10}  recorded")
     walls, complete, figures = [], [], {"periods": n, "period_s": T, "substeps_per_period": 100}
     with tempfile.TemporaryDirectory(prefix="fwuav-bench-") as tmp:
         for k in range(args.node_repeats):
@@ -101,11 +109,14 @@ def node_section(args) -> dict:
             walls.append(r["wall_per_period_s"])
             complete.append(bool(r["complete"]))
             status = "all" if r["complete"] else f"INCOMPLETE {r['recorded']} (expected {r['expected']})"
-            print(f"{f'run {k + 1}':<32}{walls[-1]:>16.4f}{T / walls[-1]:>17.2f}x  {status}", flush=True)
+            print(f"{f'run {k + 1}':<32}{walls[-1]:>16.4f}{T / walls[-1]:>17.2f}x{walls[-1] / kernel_s:>9.1f}x  {status}",
+                  flush=True)
         med = float(np.median(walls))
-        print(f"{'median':<32}{med:>16.4f}{T / med:>17.2f}x")
+        print(f"{'median':<32}{med:>16.4f}{T / med:>17.2f}x{med / kernel_s:>9.1f}x")
+        print(f"load average after: {load_average() or 'unknown'}")
         figures.update(wall_per_period_s=walls, median_wall_per_period_s=med, median_real_time_factor=T / med,
-                       every_message_recorded=complete)
+                       every_message_recorded=complete, kernel_wall_per_period_s=kernel_s,
+                       median_ratio_to_kernel=med / kernel_s, machine=machine())
         if args.memory_periods:
             loops = max(1, args.memory_periods // n)
             print(f"\nrecord_node memory: the {n}-period bag replayed {loops} times at 1x "

@@ -55,6 +55,16 @@ def ros_argv(params: dict, params_file: str | None = None) -> list[str]:
     return argv
 
 
+#: A line of a node's console log (rcutils' default format: [SEVERITY] [time] [logger]: message).
+_LOG_LINE = re.compile(r"^\[(?:DEBUG|INFO|WARN|ERROR|FATAL)\] \[[0-9.]+\] \[[^\]]*\]: (.*)$")
+
+
+def log_messages(text: str) -> list[str]:
+    """The messages of a node's console log (what it logged through its logger), in order; continuation
+    lines of a multi-line message are left out."""
+    return [m.group(1) for m in map(_LOG_LINE.match, text.splitlines()) if m]
+
+
 #: What a node logs when a signal stopped it, before the signal's name (ros/runtime.run_node).
 STOPPED_BY = "stopped by "
 

@@ -278,9 +278,10 @@ def _ellipsoid_marker(e: Ellipsoid, ident: int, ns: str, header: Header) -> Mark
     return m
 
 
-def marker_array(b: Butterfly, t_s: float) -> MarkerArray:
-    """Thorax and abdomen (ellipsoids) and both wings (triangle lists), in the inertial frame."""
-    header = Header(stamp=stamp(t_s), frame_id=INERTIAL_FRAME)
+def marker_array(b: Butterfly, t_s: float, frame_id: str = INERTIAL_FRAME) -> MarkerArray:
+    """Thorax and abdomen (ellipsoids) and both wings (triangle lists), in the inertial frame (the vehicle's:
+    ``frame_id``, with its frame prefix)."""
+    header = Header(stamp=stamp(t_s), frame_id=frame_id)
     markers = [_ellipsoid_marker(b.thorax, 0, "thorax", header), _ellipsoid_marker(b.abdomen, 1, "abdomen", header)]
     for ident, tris in ((2, b.wings[0]), (3, b.wings[1])):
         m = Marker(header=header, ns="wing", id=ident, type=Marker.TRIANGLE_LIST, action=Marker.ADD)

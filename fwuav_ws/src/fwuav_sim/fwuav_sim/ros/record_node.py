@@ -4,7 +4,8 @@ Subscribes (serialized, no deserialization) to every fwuav topic and /clock from
 any other topic under the recorded prefixes as it appears; writes a rosbag2 MCAP bag with
 ``bag.BagWriter``. SIGINT/SIGTERM close the bag (summary, index, metadata.yaml). Log and
 publish times are simulation time (the last /clock received, as ``ros2 bag record
---use-sim-time``) or wall time; the EventsExecutor gives no per-message source timestamps.
+--use-sim-time``) or wall time. Messages are taken in batches after one wait (``Drain``), not one per
+executor callback.
 """
 from __future__ import annotations
 
@@ -99,7 +100,7 @@ class RecordNode(Node):
 
     def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
         self.types[topic] = type_name
-        cb = (lambda data, t=topic: self._on_message(t, data))  # EventsExecutor: no MessageInfo callbacks
+        cb = (lambda data, t=topic: self._on_message(t, data))  # Drain takes most; the executor, any between
         self.subs[topic] = self.create_subscription(ros_io.msg_class(type_name), topic, cb, qos, raw=True)
 
     def _discover(self) -> None:
@@ -144,17 +145,54 @@ def _type_name(msg_type) -> str:
     return f"{msg_type.__module__.split('.')[0]}/msg/{msg_type.__name__}"
 
 
-#: How often the recorder looks for a stop request (SIGINT/SIGTERM) [s].
+#: Longest wait for a message before the recorder looks for a stop request (SIGINT/SIGTERM) [s].
 STOP_POLL_S = 0.1
+#: How often the executor serves the node's timer (topic discovery) and parameter services [s]: the
+#: messages themselves are taken by Drain, not the executor.
+SERVICE_PERIOD_S = 0.05
 
 
-def _executor():
-    try:
-        from rclpy.experimental import EventsExecutor  # C++ event queue: far higher message throughput
+class Drain:
+    """Takes every waiting message of the recorder's subscriptions after one wait: one rcl wait set over the
+    subscriptions, then ``take_message`` until each is empty. An executor takes one message per wait and
+    runs Python around each (measured here, AMD EPYC: ~30 us of recorder CPU per message with rclpy's
+    EventsExecutor, ~3 us this way), and the simulator publishes ~700 messages a period (docs/nodes.md,
+    "Cost"). Uses rclpy's wait set binding (``_rclpy.WaitSet``, as rclpy's own executors do)."""
 
-        return EventsExecutor()
-    except ImportError:
-        return rclpy.executors.SingleThreadedExecutor()
+    def __init__(self, node: "RecordNode") -> None:
+        from rclpy.impl.implementation_singleton import rclpy_implementation
+
+        self.node, self._rclpy = node, rclpy_implementation
+        self.subs: list = []
+        self.wait_set = None
+
+    def _refresh(self) -> None:
+        subs = [(topic, sub) for topic, sub in self.node.subs.items() if sub is not None]
+        if len(subs) != len(self.subs) or self.wait_set is None:
+            self.subs = subs
+            self.wait_set = self._rclpy.WaitSet(len(subs), 0, 0, 0, 0, 0, self.node.context.handle)
+
+    def take(self, timeout_s: float) -> int:
+        """Wait up to ``timeout_s`` for a message, then record every waiting one; returns how many."""
+        self._refresh()
+        ws, taken = self.wait_set, 0
+        with self.node.context.handle:
+            ws.clear_entities()
+            for _, sub in self.subs:
+                ws.add_subscription(sub.handle)
+            ws.wait(int(timeout_s * 1e9))
+            ready = set(ws.get_ready_entities("subscription"))
+            for topic, sub in self.subs:
+                if sub.handle.pointer not in ready:
+                    continue
+                while True:
+                    with sub.handle:
+                        got = sub.handle.take_message(sub.msg_type, True)
+                    if got is None:
+                        break
+                    self.node._on_message(topic, got[0])
+                    taken += 1
+        return taken
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -167,18 +205,21 @@ def main(argv: list[str] | None = None) -> int:
     except (ParameterError, BagError) as exc:
         rclpy.try_shutdown()
         return node_runtime.fail("record_node", f"invalid parameter: {exc}")
-    executor = _executor()
+    executor = rclpy.executors.SingleThreadedExecutor()  # the discovery timer and the parameter services
     executor.add_node(node)
-    print(f"recording to {node.bag.dir}", flush=True)
-    # spin_once, not spin(): the EventsExecutor's spin() of these wheels runs no timer and ignores
-    # rclpy's shutdown (measured: a 0.5 s timer never fired in 15 s; try_shutdown left it spinning).
+    node.get_logger().info(f"recording to {node.bag.dir}")
+    drain = Drain(node)
+    served = 0.0
     try:
         while not stop.requested:
-            executor.spin_once(timeout_sec=STOP_POLL_S)
+            drain.take(STOP_POLL_S)
+            if time.monotonic() - served >= SERVICE_PERIOD_S:
+                executor.spin_once(timeout_sec=0)
+                served = time.monotonic()
     finally:
         node.close()
         counts = node.bag.message_counts()
-        print(f"closed {node.bag.mcap_path}: {sum(counts.values())} messages on {len(counts)} topics", flush=True)
+        node.get_logger().info(f"closed {node.bag.mcap_path}: {sum(counts.values())} messages on {len(counts)} topics")
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()

@@ -257,7 +257,11 @@ class Param:
 
 
 def _descriptor(p: Param, with_range: bool = True) -> ParameterDescriptor:
-    d = ParameterDescriptor(description=p.description, type=Parameter.Type.from_parameter_value(p.default).value)
+    """The parameter's descriptor; the full one (``with_range``) is also read-only: every node reads its
+    parameters once, at start, so ``ros2 param set`` is refused with a reason instead of reporting a
+    success that changes nothing."""
+    d = ParameterDescriptor(description=p.description, type=Parameter.Type.from_parameter_value(p.default).value,
+                            read_only=with_range)
     if with_range and p.range is not None:
         lo, hi = p.range
         if isinstance(p.default, bool):

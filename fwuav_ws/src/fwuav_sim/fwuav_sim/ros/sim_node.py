@@ -244,7 +244,7 @@ class SimNode(Node):
         t = np.array([s.period_start_s])
         joints = joint_motion(s.scenario.kinematics, t)  # Delta = 0 at a boundary: the angles need no command
         b = butterfly(s.scenario.model.params, self.dims, s.state, joints)
-        self.pub["markers"].publish(ros_io.marker_array(b, s.period_start_s))
+        self.pub["markers"].publish(ros_io.marker_array(b, s.period_start_s, self.frames.ned))
 
     # -- the run -----------------------------------------------------------------------------
     def run(self, stop) -> int:
