@@ -191,7 +191,26 @@ def test_diagnostics_in_chunks_equal_diagnostics_in_one_call():
     assert tr.n_valid.min() < tr.t.shape[1] == tr.n_valid.max()  # one flight stopped early, the others did not
     whole = sim._all_diagnostics(sc.model, sc.kinematics, tr, None, chunk_rows=10**9)
     parts = sim._all_diagnostics(sc.model, sc.kinematics, tr, None, chunk_rows=77)
-    assert sorted(whole) == sorted(parts) and len(whole) == 10
+    assert sorted(whole) == sorted(parts) and len(whole) == 11
     for name in whole:
         np.testing.assert_array_equal(parts[name], whole[name])
     assert np.isnan(whole["E"][np.argmin(tr.n_valid), -1])
+
+
+def test_divergence_messages_of_a_batch_are_each_flights_own():
+    """The offending steps of a batch are re-taken in one numpy step: each stopped flight's message is the
+    one it gets flown alone (two stop at different steps, one flies on)."""
+    from fwuav_sim.model import simulate as sim
+    from fwuav_sim.scenario import load_scenario
+
+    sc = load_scenario("hover_abdomen")
+    s0 = sc.state0
+    scale = np.array([[1.0], [150.0], [300.0]])
+    three = BodyState(np.repeat(s0.x, 3, 0), np.repeat(s0.R, 3, 0), np.repeat(s0.x_dot, 3, 0),
+                      np.repeat(s0.Omega, 3, 0) * scale)
+    batch = sim.simulate(sc.model, sc.kinematics, three, 1, 100, envelope=sc.envelope)
+    assert batch.status[0] is None and batch.status[1] and batch.status[2]
+    assert batch.n_valid[1] != batch.n_valid[2]
+    for b in range(3):
+        alone = sim.simulate(sc.model, sc.kinematics, three.index(slice(b, b + 1)), 1, 100, envelope=sc.envelope)
+        assert alone.status[0] == batch.status[b]

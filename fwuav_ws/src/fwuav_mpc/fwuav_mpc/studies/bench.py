@@ -189,8 +189,9 @@ def controllers_section(args) -> dict:
 def gym_section(args) -> dict:
     """Steps per second of the Gymnasium environment (one step = one flapping period): the single
     environment and the vector one with ``--env-batch`` flights, Delta = 0 actions, the flight
-    seconds per wall second that implies; the flights start on the orbit and are reset every 8 periods
-    (inside the envelope: a step that leaves it costs the numpy diagnosis of why). A measurement, not a test."""
+    seconds per wall second that implies; the flights start on the orbit and are reset every 8 periods,
+    then from the environment's perturbed starts (many leave the envelope), beside the kernel flying the
+    same states in one simulate() call. A measurement, not a test."""
 
     import gymnasium as gym
 
@@ -217,15 +218,45 @@ def gym_section(args) -> dict:
     venv.reset(seed=0)  # the vector env resets a flight by itself after its 8 periods
     A = np.zeros((N,) + env.action_space.shape)
     batch = timed(lambda: venv.step(A), 2)
+    perturbed, kernel, scale = _perturbed_vector(ENV_ID, N, repeats)
     loads.append(_load())
     out = {"T_s": T, "single_steps_per_s": 1.0 / single, "single_realtime_factor": T / single,
            f"batch{N}_steps_per_s": N / batch, f"batch{N}_realtime_factor": N * T / batch, "batch": N,
-           "loadavg": loads}
+           f"perturbed_batch{N}_steps_per_s": N / perturbed, f"kernel_perturbed_batch{N}_periods_per_s": N / kernel,
+           "perturbed_over_kernel": kernel / perturbed, "perturbed_scale": scale, "loadavg": loads}
     print(f"  single: {1.0 / single:.0f} steps/s ({single * 1e3:.2f} ms per period, {T / single:.1f} s of flight per s)")
-    print(f"  vector, {N} flights: {N / batch:.0f} steps/s ({batch * 1e3:.1f} ms per batched step, "
+    print(f"  vector, {N} flights from the orbit: {N / batch:.0f} steps/s ({batch * 1e3:.1f} ms per batched step, "
           f"{N * T / batch:.1f} s of flight per s)")
+    print(f"  vector, {N} flights from perturbed starts (scale {scale:g}, reset after 8 periods or on leaving the "
+          f"envelope): {N / perturbed:.0f} steps/s ({perturbed * 1e3:.1f} ms per batched step)")
+    print(f"  kernel, the same {N} states one period through simulate(): {N / kernel:.0f} periods/s "
+          f"({kernel * 1e3:.1f} ms); the vector env reaches {kernel / perturbed:.0%} of it")
     print(f"  load average before / after: {' | '.join(loads)}")
     return out
+
+
+def _perturbed_vector(env_id: str, N: int, repeats: int) -> tuple[float, float, float]:
+    """(median s per step of the vector env from perturbed starts, median s of simulate() flying the states
+    it held before one of those steps, the perturbation scale): the env against its kernel, side by side."""
+    import gymnasium as gym
+
+    from fwuav_mpc.envs.hover import _stack
+    from fwuav_sim.model.kinematics import FlappingKinematics
+    from fwuav_sim.model.simulate import simulate
+
+    venv = gym.make_vec(env_id, num_envs=N, vectorization_mode="vector_entry_point", max_periods=8)
+    venv.reset(seed=0)
+    inner = venv.unwrapped
+    task = inner.task
+    A = np.zeros((N,) + venv.single_action_space.shape)
+    venv.step(A)
+    states = _stack(inner.states)  # a mix of flights in their episodes, some about to leave the envelope
+    env_s = median_per_call(lambda: venv.step(A), repeats, 2)
+    setup = task.setup
+    kin = FlappingKinematics.stack([setup.orbit.kinematics] * N)
+    kernel_s = median_per_call(lambda: simulate(setup.orbit.model, kin, states, 1, setup.substeps_per_period,
+                                                envelope=setup.orbit.envelope), repeats, 2)
+    return env_s, kernel_s, task.scale
 
 
 def learned_section(args) -> dict:

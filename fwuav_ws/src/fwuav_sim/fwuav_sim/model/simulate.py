@@ -125,27 +125,35 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
     rollout(model, kin, state0, h, t0, n_steps, delta, envelope, out, n_valid)
     t_all = t0[:, None] + np.arange(N)[None, :] * h[:, None]
     traj = Trajectory(t=t_all, n_valid=n_valid, status=[None] * B, **out)
-    for b in np.flatnonzero(n_valid < N):
-        traj.status[b] = _divergence_message(model, kin, traj, b, h, delta, envelope)
+    stopped = np.flatnonzero(n_valid < N)
+    for b, message in zip(stopped, _divergence_messages(model, kin, traj, stopped, h, delta, envelope)):
+        traj.status[b] = message
     if diagnostics:
         traj.diagnostics = _all_diagnostics(model, kin, traj, delta)
     return traj
 
 
-def _divergence_message(model, kin, traj: Trajectory, b: int, h, delta, envelope: Envelope) -> str:
-    """What left the envelope, and when: re-takes the offending step with the numpy reference."""
-    k = int(traj.n_valid[b])
+def _divergence_messages(model, kin, traj: Trajectory, stopped: np.ndarray, h, delta,
+                         envelope: Envelope) -> list[str]:
+    """What left the envelope, and when, for each stopped trajectory: re-takes every offending step with
+    the numpy reference, all of them in one batched step (a Gymnasium batch of 128 perturbed flights
+    stops dozens a period; one numpy step each cost ~9 ms)."""
     B = traj.t.shape[0]
-    kin_b = kin.take(B, np.array([b]))
-    delta_b = delta.take(np.array([b])) if delta is not None else None
-    if k == 0:
+    k = traj.n_valid[stopped]
+    out: dict[int, str] = {}
+    for b in stopped[k == 0]:
         bad = envelope.violation(BodyState(*(getattr(traj, n)[[b], 0] for n in BodyState._fields)))[0]
-        return f"diverged at t = {traj.t[b, 0]:.6g} s (step 0): {bad}"
-    last = BodyState(*(getattr(traj, n)[[b], k - 1] for n in BodyState._fields))
-    with np.errstate(all="ignore"):
-        nxt = body_step(model, kin_b, traj.t[[b], k - 1], last, h[[b]], delta_b)
-    bad = envelope.violation(nxt)[0] or "left the envelope"
-    return f"diverged at t = {traj.t[b, k]:.6g} s (step {k}): {bad}"
+        out[int(b)] = f"diverged at t = {traj.t[b, 0]:.6g} s (step 0): {bad}"
+    rest = stopped[k > 0]
+    if rest.size:
+        k_r = traj.n_valid[rest]
+        last = BodyState(*(getattr(traj, n)[rest, k_r - 1] for n in BodyState._fields))
+        with np.errstate(all="ignore"):
+            nxt = body_step(model, kin.take(B, rest), traj.t[rest, k_r - 1], last, h[rest],
+                            delta.take(rest) if delta is not None else None)
+        for b, kb, bad in zip(rest, k_r, envelope.violation(nxt)):
+            out[int(b)] = f"diverged at t = {traj.t[b, kb]:.6g} s (step {kb}): {bad or 'left the envelope'}"
+    return [out[int(b)] for b in stopped]
 
 
 def _all_diagnostics(model, kin, traj: Trajectory, delta, chunk_rows: int = 4096) -> dict[str, np.ndarray]:
