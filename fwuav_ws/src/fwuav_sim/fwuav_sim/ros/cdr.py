@@ -3,7 +3,8 @@ writes it) laid out as a numpy structured dtype, so a period's rows are filled c
 into ``bytes`` for ``Publisher.publish`` (which sends serialized messages as they are).
 
 Why: ``publish(msg)`` serializes in rclpy's C layer per message (~10 us) after Python has filled the
-message field by field (~3 us); the simulator publishes ~700 messages a period (docs/nodes.md, "Cost").
+message field by field (~3 us); the simulator publishes ~700 messages a period (docs/benchmarks.md, the
+node section).
 A layout is computed from the message class's own field table (``get_fields_and_field_types``), so it is
 the message definition that decides the bytes; tests check them against ``rclpy.serialization`` both
 ways.

@@ -156,8 +156,8 @@ class Drain:
     """Takes every waiting message of the recorder's subscriptions after one wait: one rcl wait set over the
     subscriptions, then ``take_message`` until each is empty. An executor takes one message per wait and
     runs Python around each (measured here, AMD EPYC: ~30 us of recorder CPU per message with rclpy's
-    EventsExecutor, ~3 us this way), and the simulator publishes ~700 messages a period (docs/nodes.md,
-    "Cost"). Uses rclpy's wait set binding (``_rclpy.WaitSet``, as rclpy's own executors do)."""
+    EventsExecutor, ~3 us this way), and the simulator publishes ~700 messages a period (docs/benchmarks.md,
+    the node section). Uses rclpy's wait set binding (``_rclpy.WaitSet``, as rclpy's own executors do)."""
 
     def __init__(self, node: "RecordNode") -> None:
         from rclpy.impl.implementation_singleton import rclpy_implementation
