@@ -186,3 +186,13 @@ def test_boundary_samples_give_the_body_topics_only():
     session = Session(sc, SimSettings(substeps_per_period=S))
     msgs = ros_io.SampleMessages(boundary_samples(session), S, frames=topics.frames())
     assert set(msgs.rows) == {"clock", "body_state", "odometry", "tf_body"}
+
+
+def test_the_workspace_tf2_msgs_is_the_distributions_interface():
+    """fwuav_ws/compat/tf2_msgs (built where the wheels lack tf2_msgs) has the type hash of the ROS 2
+    distributions' tf2_msgs/msg/TFMessage (Jazzy and later; e.g. the value rmw_zenoh's liveliness tokens
+    carry for /tf): a bag's /tf channel is the one a ROS install writes."""
+    from fwuav_sim.bag import type_hash
+
+    assert type_hash("tf2_msgs/msg/TFMessage") == \
+        "RIHS01_e369d0f05a23ae52508854b66f6aa0437f3449d652e8cbf22d5abe85d020f087"
