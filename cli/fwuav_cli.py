@@ -6,13 +6,18 @@ each subcommand imports what it needs when it runs.
 """
 from __future__ import annotations
 
-import argparse
-import os
-import re
 import signal
-import subprocess
 import sys
-from pathlib import Path
+
+try:
+    import argparse
+    import os
+    import re
+    import subprocess
+    from pathlib import Path
+except KeyboardInterrupt:  # Ctrl-C while Python is still importing (as in main, below: nothing was done)
+    print("\nfwuav: interrupted (SIGINT) before the command started", file=sys.stderr)
+    sys.exit(130)
 
 ROOT = Path(__file__).resolve().parent.parent
 HELP_PRINTED = 100  # exit status of --parse-only when help was shown (see ./fwuav)
