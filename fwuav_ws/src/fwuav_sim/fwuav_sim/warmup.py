@@ -15,20 +15,22 @@ import numpy as np
 
 def warm_up() -> None:
     """One call of each kernel entry: one trajectory (the serial kernels) and a batch of distinct
-    ones with Delta (the parallel ones, on a machine with more than one thread)."""
+    ones with Delta (the parallel ones, on a machine with more than one thread), each with the
+    diagnostics (their kernel)."""
     from fwuav_sim.model.kinematics import DeltaSchedule, FlappingKinematics
     from fwuav_sim.model.simulate import simulate
     from fwuav_sim.model.state import BodyState
     from fwuav_sim.scenario import load_scenario
 
     sc = load_scenario("hover_abdomen")
-    simulate(sc.model, sc.kinematics, sc.state0, 0.05, 100)
+    simulate(sc.model, sc.kinematics, sc.state0, 0.05, 100, diagnostics=True)
     B = 4
     kin = FlappingKinematics.stack([sc.kinematics] * B)
     state = BodyState(*(np.repeat(a, B, axis=0) for a in sc.state0))
     knots = np.zeros((B, 6, 11))
     knots[:, :, 1:-1] = 1e-3 * np.arange(B)[:, None, None]
-    simulate(sc.model, kin, state, 0.05, 100, delta=DeltaSchedule(knots, 0.0, float(sc.kinematics.T) / 10))
+    simulate(sc.model, kin, state, 0.05, 100, delta=DeltaSchedule(knots, 0.0, float(sc.kinematics.T) / 10),
+             diagnostics=True)
 
 
 if __name__ == "__main__":

@@ -229,6 +229,67 @@ def test_delta_rates_choice_reaches_the_kernel(hover_abdomen, paper_model, rng):
     assert max(_scaled_error(b, ref).values()) <= REL
 
 
+REL_DIAG = 1e-12  #: compiled diagnostics within REL_DIAG of each quantity's scale (sums of ~100 terms)
+
+
+def _diagnostics_error(model, kin, tr, delta) -> dict[str, float]:
+    """Per diagnostic of simulate(..., diagnostics=True) (the compiled kernel): |compiled - numpy
+    reference at the same states| over the largest |reference|; the NaN rows must be the same."""
+    from fwuav_sim.model.simulate import _all_diagnostics
+
+    ref = _all_diagnostics(model, kin, tr, delta)
+    assert sorted(ref) == sorted(tr.diagnostics)
+    out = {}
+    for name, want in ref.items():
+        got = tr.diagnostics[name]
+        assert got.shape == want.shape, name
+        np.testing.assert_array_equal(np.isnan(got), np.isnan(want), err_msg=name)
+        out[name] = float(np.nanmax(np.abs(got - want)) / max(np.nanmax(np.abs(want)), 1e-300))
+    return out
+
+
+@pytest.mark.parametrize("variant", ["paper", "consistent"])
+@pytest.mark.parametrize("aero", [True, False])
+@pytest.mark.parametrize("case", ["published", "asymmetric_delta", "asymmetric_delta_psi_m_without_rates",
+                                  "batch_of_distinct"])
+def test_diagnostics_compiled_as_numpy(case, aero, variant, hover_abdomen, rng):
+    """Joint torques, powers, wing loads, angles, attitudes and energy of the compiled diagnostics equal
+    the numpy reference (dynamics.reduced_dynamics with_torques) at every row of the same flight."""
+    model = make_model(variant, aero_enabled=aero)
+    kin, s0, delta = hover_abdomen.kinematics, hover_abdomen.state0, None
+    if case != "published":
+        kin = _asymmetric(kin)
+        delta = _delta(kin, rng, sixth="psi_m" if "psi_m" in case else "psi_0",
+                       rates="without" if case.endswith("without_rates") else "with")
+    if case == "batch_of_distinct":  # four trajectories, two sharing their joint motion
+        kin, s0 = _batch([replace(hover_abdomen, kinematics=kin)] * 4)
+        s0 = BodyState(s0.x, s0.R, s0.x_dot, s0.Omega + 0.3 * rng.standard_normal((4, 3)))
+        delta = _delta(kin, rng, B=4)
+        delta = DeltaSchedule(delta.knots[[0, 0, 1, 2]], delta.t0_s, delta.dt_s)
+    tr = simulate(model, kin, s0, 1, 100, delta=delta, diagnostics=True)
+    assert np.all(tr.n_valid == 101)
+    err = _diagnostics_error(model, kin, tr, delta)
+    assert max(err.values()) <= REL_DIAG, err
+    if not aero:
+        assert not np.any(tr.diagnostics["F_R"]) and not np.any(tr.diagnostics["M_L"])
+
+
+def test_diagnostics_compiled_stop_where_the_flight_stops(hover_abdomen, paper_model, monkeypatch):
+    """A batch in which one flight leaves the envelope: NaN from its stopping row on, as the reference;
+    and joint tables of a few rows at a time (fast.TABLE_ROWS) give the same bits as one table."""
+    s0 = hover_abdomen.state0
+    three = BodyState(np.repeat(s0.x, 3, 0), np.repeat(s0.R, 3, 0), np.repeat(s0.x_dot, 3, 0),
+                      np.repeat(s0.Omega, 3, 0) * np.array([[1.0], [3.0], [300.0]]))
+    tr = simulate(paper_model, hover_abdomen.kinematics, three, 2, 100, diagnostics=True)
+    assert tr.n_valid.min() < 201 == tr.n_valid.max()
+    err = _diagnostics_error(paper_model, hover_abdomen.kinematics, tr, None)
+    assert max(err.values()) <= REL_DIAG, err
+    monkeypatch.setattr(fast, "TABLE_ROWS", 7)
+    chunked = simulate(paper_model, hover_abdomen.kinematics, three, 2, 100, diagnostics=True)
+    for name, value in tr.diagnostics.items():
+        np.testing.assert_array_equal(chunked.diagnostics[name], value, err_msg=name)
+
+
 ORDER_SCRIPT = """
 import sys, hashlib
 import numpy as np

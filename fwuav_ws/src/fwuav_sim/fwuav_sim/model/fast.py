@@ -687,6 +687,74 @@ def rollout_parallel(group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_
 
 
 # --------------------------------------------------------------------------------------------------
+# Diagnostics at the stored rows (paper Prop. 4's second block row; docs/model.md §5): what
+# simulate(..., diagnostics=True) reports beside the state
+
+
+@njit(**JIT)
+def diagnostics_row(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero, tau, F, M, P):
+    """Joint torques, wing loads and joint powers at one state, as dynamics.reduced_dynamics(...,
+    with_torques=True): writes tau (3, 3) [N m, body frame] of R, L, A; F, M (2, 3) [N, N m] in the
+    wing frames of R, L; P (3,) [W]. The joints' rows of paper eq. EL give f_tau2,i = (J_g xi_dot)_i -
+    rhs_i, tau_i = Q_i f_tau2,i, with (J_g xi_dot)_i = J_i Q_i^T domega_b + m_i nu_i x Q_i^T (a_b -
+    mu_i x domega_b) (paper eq. Jg, a_b = R^T x_ddot) and rhs_i as in reduced_accel."""
+    x_ddot, domega = reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero)
+    g = body[GRAV]
+    v_b, a_b = mtv(R_wb, x_dot), mtv(R_wb, x_ddot)
+    e3_b = (R_wb[6], R_wb[7], R_wb[8])
+    for a in range(3):
+        o = 15 * a
+        Q = (tab[row, o], tab[row, o + 1], tab[row, o + 2], tab[row, o + 3], tab[row, o + 4],
+             tab[row, o + 5], tab[row, o + 6], tab[row, o + 7], tab[row, o + 8])
+        w = (tab[row, o + 9], tab[row, o + 10], tab[row, o + 11])
+        dw = (tab[row, o + 12], tab[row, o + 13], tab[row, o + 14])
+        m_i, J_i = body[M_I + a], mat9(body, J_I + 9 * a)
+        nu_i, mu_i = vec3(body, NU_I + 3 * a), vec3(body, MU_I + 3 * a)
+        _, p_i = J_g_xi_share(Q, m_i, J_i, nu_i, mu_i, v_b, omega_b, w)
+        _, _, L_i = L_g_xi_share(Q, m_i, J_i, nu_i, mu_i, v_b, omega_b, w)
+        _, _, Jd_i = J_g_dOmega_share(Q, m_i, J_i, nu_i, mu_i, dw)
+        _, g_i = f_g_share(Q, m_i, nu_i, mu_i, g, e3_b)
+        rhs_i = sub(g_i, add(add(cross(w, p_i), L_i), Jd_i))
+        if aero and a < 2:
+            QF, M_i = f_a_share(Q, mu_i, v_b, omega_b, w, 1.0 - 2.0 * a, r, cw, body[RHO], paper)
+            rhs_i = add(rhs_i, M_i)
+            F_i = mtv(Q, QF)
+            for q in range(3):
+                F[a, q] = F_i[q]
+                M[a, q] = M_i[q]
+        elif a < 2:
+            for q in range(3):
+                F[a, q] = 0.0
+                M[a, q] = 0.0
+        J_xi_dot = add(mv(J_i, mtv(Q, domega)), scale(m_i, cross(nu_i, mtv(Q, sub(a_b, cross(mu_i, domega))))))
+        tau_i = mv(Q, sub(J_xi_dot, rhs_i))
+        for q in range(3):
+            tau[a, q] = tau_i[q]
+        P[a] = dot(tau_i, mv(Q, w))  # P_i = tau_i . (Q_i Omega_i) (paper §4.4)
+
+
+@njit(**JIT)
+def diagnostics_rows(group, tab, k0, n, body, r, cw, paper, aero, out_R, out_xd, out_Om, n_valid,
+                     tau, F, M, P, Q):
+    """Rows k0..k0+n-1 of every trajectory, those before n_valid only (the others keep their NaN):
+    tau (B, N, 3, 3), F, M (B, N, 2, 3), P (B, N, 3) as diagnostics_row, and Q (B, N, 3, 3, 3)
+    from the joint table tab (one row per group and step: stage c = 0)."""
+    for b in range(group.shape[0]):
+        for k in range(n):
+            i = k0 + k
+            if i >= n_valid[b]:
+                break
+            row = group[b] * n + k
+            Rr = out_R[b, i]
+            R_wb = (Rr[0, 0], Rr[0, 1], Rr[0, 2], Rr[1, 0], Rr[1, 1], Rr[1, 2], Rr[2, 0], Rr[2, 1], Rr[2, 2])
+            diagnostics_row(R_wb, vec3(out_xd[b, i], 0), vec3(out_Om[b, i], 0), tab, row, body, r, cw, paper, aero,
+                            tau[b, i], F[b, i], M[b, i], P[b, i])
+            for a in range(3):
+                for q in range(9):
+                    Q[b, i, a, q // 3, q % 3] = tab[row, 15 * a + q]
+
+
+# --------------------------------------------------------------------------------------------------
 # Driver: what simulate() calls
 
 TABLE_ROWS = 1 << 16  #: joint-table rows per chunk (~23 MB): bounds memory for long or wide runs
@@ -744,6 +812,34 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
         step = rollout_parallel if alive > 1 else rollout_serial
         step(group, table, done, n, h, *args)
         done += n
+
+
+def diagnostics(model, kin, h, t0, delta, out, n_valid) -> dict[str, np.ndarray]:
+    """Joint torques, powers, wing loads and joint attitudes at the valid rows of a rollout's ``out``
+    (x, R, x_dot, Omega, each (B, N, ...); n_valid (B,)): tau (B, N, 3, 3), power (B, N, 3), F, M
+    (B, N, 2, 3), Q (B, N, 3, 3, 3), NaN at the rows past n_valid. Called after ``rollout`` on the same
+    arguments (which loaded the joint-table kernels in their order: _load_in_order)."""
+    B, N = out["x"].shape[:2]
+    kp, knots, d_t0, d_dt, t0_g, h_g, group = _groups(kin, delta, t0, h, B)
+    sixth_m = delta is not None and delta.sixth == "psi_m"
+    rates = delta is None or delta.rates == "with"
+    U = kp.shape[0]
+    joint_table = joint_table_parallel if U > 1 else joint_table_serial
+    body = body_constants(model.params)
+    r, cw = np.ascontiguousarray(model.quad.r), np.ascontiguousarray(model.quad.cw)
+    paper, aero = model.aero.variant == "paper", bool(model.aero.enabled)
+    c = np.zeros(1)  # the stored rows themselves: one "stage" at c = 0
+    res = {"tau": np.full((B, N, 3, 3), np.nan), "F": np.full((B, N, 2, 3), np.nan),
+           "M": np.full((B, N, 2, 3), np.nan), "power": np.full((B, N, 3), np.nan),
+           "Q": np.full((B, N, 3, 3, 3), np.nan)}
+    chunk = max(1, min(N, TABLE_ROWS // U))
+    table = np.empty((U * chunk, N_JOINT))
+    for k0 in range(0, int(n_valid.max(initial=0)), chunk):
+        n = min(chunk, N - k0)
+        joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, k0, n, c, table, sixth_m, rates)
+        diagnostics_rows(group, table, k0, n, body, r, cw, paper, aero, out["R"], out["x_dot"], out["Omega"],
+                         n_valid, res["tau"], res["F"], res["M"], res["power"], res["Q"])
+    return res
 
 
 _LOADED: set = set()  #: the argument types whose kernels this process has loaded (_load_in_order)

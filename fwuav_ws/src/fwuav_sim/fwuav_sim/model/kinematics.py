@@ -342,10 +342,11 @@ class JointMotion(NamedTuple):
     theta_A: Angle
 
 
-def joint_motion(kin: FlappingKinematics, t: np.ndarray, delta: DeltaSchedule | None = None) -> JointMotion:
-    """Q_R, Q_L, Q_A (paper §3.1) with Omega_i and dOmega_i/dt at times t (B,)."""
+def joint_angles(kin: FlappingKinematics, t: np.ndarray,
+                 delta: DeltaSchedule | None = None) -> tuple[WingAngles, WingAngles, Angle]:
+    """The right and left wings' angles and the abdomen's theta_A at times t (B,) with Delta (paper
+    eqs. phi, theta, psi; §4.2; docs/model.md §3, §8): (right, left, theta_A)."""
     t = np.asarray(t, dtype=float)
-    B = t.shape[0]
     if delta is None:
         offsets_R = offsets_L = {}
     else:
@@ -362,9 +363,15 @@ def joint_motion(kin: FlappingKinematics, t: np.ndarray, delta: DeltaSchedule | 
                      "d_phi_0": phi_0s, sixth: psi_k}
         offsets_L = {"d_phi_m": minus(phi_ms, phi_mk), "d_theta_0": minus(theta_0s, theta_0k),
                      "d_phi_0": phi_0s, sixth: _neg(psi_k)}
-    aR = wing_angles(kin.right, kin.f, t, **offsets_R)
-    aL = wing_angles(kin.left, kin.f, t, **offsets_L)
-    aA = abdomen_angle(kin.abdomen, kin.f, t)
+    return (wing_angles(kin.right, kin.f, t, **offsets_R), wing_angles(kin.left, kin.f, t, **offsets_L),
+            abdomen_angle(kin.abdomen, kin.f, t))
+
+
+def joint_motion(kin: FlappingKinematics, t: np.ndarray, delta: DeltaSchedule | None = None) -> JointMotion:
+    """Q_R, Q_L, Q_A (paper §3.1) with Omega_i and dOmega_i/dt at times t (B,)."""
+    t = np.asarray(t, dtype=float)
+    B = t.shape[0]
+    aR, aL, aA = joint_angles(kin, t, delta)
     beta = _const(kin.beta)
     # Q_R = exp(beta e2^) exp(phi_R e1^) exp(-psi_R e3^) exp(theta_R e2^)
     fR = compose_axis_rotations([(1, beta), (0, aR.phi), (2, _neg(aR.psi)), (1, aR.theta)], B)

@@ -7,7 +7,7 @@ import numpy as np
 
 from .dynamics import hover_energy, joint_powers, reduced_dynamics
 from .integrator import step
-from .kinematics import DeltaSchedule, FlappingKinematics, joint_motion
+from .kinematics import DeltaSchedule, FlappingKinematics, joint_angles, joint_motion
 from .limits import stored_rows_problem
 from .params import ParameterError
 from .state import BodyState, Envelope, FlightModel, Trajectory
@@ -129,7 +129,8 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
     for b, message in zip(stopped, _divergence_messages(model, kin, traj, stopped, h, delta, envelope)):
         traj.status[b] = message
     if diagnostics:
-        traj.diagnostics = _all_diagnostics(model, kin, traj, delta)
+        traj.diagnostics = (_all_diagnostics(model, kin, traj, delta) if backend == "numpy"
+                            else _compiled_diagnostics(model, kin, traj, h, t0, delta, out))
     return traj
 
 
@@ -178,6 +179,32 @@ def _all_diagnostics(model, kin, traj: Trajectory, delta, chunk_rows: int = 4096
                 out[name] = np.empty((B * N,) + a.shape[1:])
             out[name][rows] = np.where(ok.reshape((-1,) + (1,) * (a.ndim - 1)), a, np.nan)
     return {name: a.reshape((B, N) + a.shape[1:]) for name, a in out.items()}
+
+
+def _compiled_diagnostics(model, kin, traj: Trajectory, h, t0, delta, out) -> dict[str, np.ndarray]:
+    """As _all_diagnostics, the torques, loads, powers and joint attitudes through the compiled kernel
+    (model/fast.py; test_fast.py checks them against the numpy reference), the angles and the energy
+    in numpy (a few vectorized calls)."""
+    from . import fast
+
+    B, N = traj.t.shape
+    res = fast.diagnostics(model, kin, h, t0, delta, out, traj.n_valid)
+    k_flat, d_flat = (kin, delta) if B == 1 else _flat(kin, delta, B, N)  # one trajectory: fields broadcast
+    with np.errstate(all="ignore"):
+        right, left, theta_A = joint_angles(k_flat, traj.t.reshape(-1), d_flat)
+    invalid = ~(np.arange(N)[None, :] < traj.n_valid[:, None])
+    euler = lambda a: np.where(invalid[..., None], np.nan, np.stack(  # noqa: E731
+        [np.broadcast_to(v.value, (B * N,)) for v in a], 1).reshape(B, N, 3))
+    return {
+        "E": hover_energy(model.params, traj.x, traj.x_dot),
+        "tau": res["tau"].reshape(B, N, 9),
+        "power": res["power"],
+        "F_R": res["F"][:, :, 0], "F_L": res["F"][:, :, 1],
+        "M_R": res["M"][:, :, 0], "M_L": res["M"][:, :, 1],
+        "euler_R": euler(right), "euler_L": euler(left),
+        "theta_A": np.where(invalid, np.nan, np.broadcast_to(theta_A.value, (B * N,)).reshape(B, N)),
+        "Q": res["Q"],
+    }
 
 
 # --------------------------------------------------------------------------------------------------
