@@ -127,6 +127,44 @@ def test_tf_chain_places_the_body_in_the_enu_world_and_base_link_flu(flown):
             assert R_bi == pytest.approx(Q[i], abs=1e-12)
 
 
+def test_markers_in_their_tf_frames_are_the_butterfly_of_every_instant(flown):
+    """The simulator's markers (each body in its own frame, frame-locked) placed by /tf at a substep are
+    geometry.butterfly of that substep's state and joints in the NED frame: the thorax, the abdomen and
+    every wing vertex. Serialized as the node does (once), they read back the same."""
+    from visualization_msgs.msg import Marker, MarkerArray
+
+    from fwuav_sim.geometry import body_dimensions, butterfly, local_bodies
+    from fwuav_sim.model.kinematics import joint_motion
+
+    samples, msgs, f, _ = flown
+    sc = load_scenario("hover_abdomen")
+    params, dims = sc.model.params, body_dimensions()
+    arr = deserialize_message(serialize_message(ros_io.marker_array(local_bodies(params, dims), f)), MarkerArray)
+    by_frame = {m.header.frame_id: m for m in arr.markers}
+    assert set(by_frame) == {f.body, f.abdomen, f.wing_right, f.wing_left}
+    assert all(m.frame_locked and (m.header.stamp.sec, m.header.stamp.nanosec) == (0, 0) for m in arr.markers)
+    for row in (0, 41, S):
+        tf = _transforms(deserialize_message(msgs.rows["tf"][row], TFMessage))
+        R_nb, p_nb = tf[(f.ned, f.body)]
+        ref = butterfly(params, dims, samples.state, joint_motion(sc.kinematics, samples.t), row)
+        for frame, want in ((f.body, ref.thorax), (f.abdomen, ref.abdomen)):
+            m = by_frame[frame]
+            R_bi, p_bi = (np.eye(3), np.zeros(3)) if frame == f.body else tf[(f.body, frame)]
+            pos = m.pose.position
+            centre = R_nb @ (R_bi @ [pos.x, pos.y, pos.z] + p_bi) + p_nb
+            assert centre == pytest.approx(want.centre_m, abs=1e-12)
+            assert R_nb @ R_bi @ _rotation(m.pose.orientation) == pytest.approx(want.R, abs=1e-12)
+            assert [m.scale.x, m.scale.y, m.scale.z] == list(want.diameters_m)
+            assert m.type == Marker.SPHERE
+        for frame, want in ((f.wing_right, ref.wings[0]), (f.wing_left, ref.wings[1])):
+            m = by_frame[frame]
+            R_bi, p_bi = tf[(f.body, frame)]
+            local = np.array([[p.x, p.y, p.z] for p in m.points])
+            placed = (R_nb @ (R_bi @ local.T + p_bi[:, None]) + p_nb[:, None]).T
+            assert m.type == Marker.TRIANGLE_LIST and placed.shape == want.reshape(-1, 3).shape
+            assert placed == pytest.approx(want.reshape(-1, 3), abs=1e-12)
+
+
 def test_upright_hover_has_base_link_z_up_in_the_world(flown):
     """base_link's z axis has the world-up component that the FRD body's z has downward (NED: R_33),
     positive at the scenario's start (pitched up as the hover orbit, not upside down): Foxglove and RViz

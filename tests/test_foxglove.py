@@ -85,7 +85,8 @@ def assert_opens_in_foxglove(result: dict, bag: Path, topics: set[str]) -> None:
     ref = rosbags_body_states(bag)
     assert got.shape == ref.shape and len(got) > S
     assert np.abs(got - ref).max() <= 1e-12
-    assert result["markerFrames"] == ["fwuav_ned"]
+    # the butterfly's markers ride its TF frames (frame-locked): the body, the abdomen and the wings
+    assert sorted(result["markerFrames"]) == sorted(["fwuav_body", "abdomen", "wing_right", "wing_left"])
 
 
 # --------------------------------------------------------------------------------------------------

@@ -3,7 +3,7 @@
 Import the JSON in Foxglove (Layouts > Import from file) with the bag open. Panels, in the layout
 JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globalVariables`` ...):
 
-- 3D: the butterfly (``/fwuav/markers``, a MarkerArray per period, in ``fwuav_ned``) seen in the ENU
+- 3D: the butterfly (``/fwuav/markers``, each body in its own TF frame, frame-locked: it flaps) seen in the ENU
   ``world`` frame of the simulator's TF (docs/ros2.md, "Frames and TF": upright, +z up), with a grid in
   that frame, and a path's reference track (``/fwuav/path``,
   nav_msgs/Path) in a bag that has one (docs/maneuvers.md);

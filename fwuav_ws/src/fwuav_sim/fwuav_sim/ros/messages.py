@@ -269,7 +269,7 @@ _COLOURS = {"thorax": (0.25, 0.18, 0.12), "abdomen": (0.35, 0.25, 0.15), "wing":
 
 
 def _ellipsoid_marker(e: Ellipsoid, ident: int, ns: str, header: Header) -> Marker:
-    m = Marker(header=header, ns=ns, id=ident, type=Marker.SPHERE, action=Marker.ADD)
+    m = Marker(header=header, ns=ns, id=ident, type=Marker.SPHERE, action=Marker.ADD, frame_locked=True)
     m.pose.position = Point(x=float(e.centre_m[0]), y=float(e.centre_m[1]), z=float(e.centre_m[2]))
     q = quaternion_xyzw(e.R)
     m.pose.orientation.x, m.pose.orientation.y, m.pose.orientation.z, m.pose.orientation.w = map(float, q)
@@ -278,13 +278,19 @@ def _ellipsoid_marker(e: Ellipsoid, ident: int, ns: str, header: Header) -> Mark
     return m
 
 
-def marker_array(b: Butterfly, t_s: float, frame_id: str = INERTIAL_FRAME) -> MarkerArray:
-    """Thorax and abdomen (ellipsoids) and both wings (triangle lists), in the inertial frame (the vehicle's:
-    ``frame_id``, with its frame prefix)."""
-    header = Header(stamp=stamp(t_s), frame_id=frame_id)
-    markers = [_ellipsoid_marker(b.thorax, 0, "thorax", header), _ellipsoid_marker(b.abdomen, 1, "abdomen", header)]
-    for ident, tris in ((2, b.wings[0]), (3, b.wings[1])):
-        m = Marker(header=header, ns="wing", id=ident, type=Marker.TRIANGLE_LIST, action=Marker.ADD)
+def marker_array(local: Butterfly, frames: topics.Frames) -> MarkerArray:
+    """Thorax and abdomen (ellipsoids) and both wings (triangle lists), each in its own TF frame
+    (geometry.local_bodies: the body, the abdomen's, each wing's), frame-locked with stamp 0: RViz and
+    Foxglove place them by the latest /tf (the simulator publishes it every substep), so the butterfly
+    flaps in a viewer, and the message never changes (the simulator serializes it once)."""
+    def header(frame_id: str) -> Header:
+        return Header(frame_id=frame_id)  # stamp 0: the latest transform (REP 105 viewers' convention)
+
+    markers = [_ellipsoid_marker(local.thorax, 0, "thorax", header(frames.body)),
+               _ellipsoid_marker(local.abdomen, 1, "abdomen", header(frames.abdomen))]
+    for ident, tris, frame_id in ((2, local.wings[0], frames.wing_right), (3, local.wings[1], frames.wing_left)):
+        m = Marker(header=header(frame_id), ns="wing", id=ident, type=Marker.TRIANGLE_LIST, action=Marker.ADD,
+                   frame_locked=True)
         m.pose.orientation.w = 1.0
         m.scale = Vector3(x=1.0, y=1.0, z=1.0)
         m.color = ColorRGBA(r=_COLOURS["wing"][0], g=_COLOURS["wing"][1], b=_COLOURS["wing"][2], a=0.8)

@@ -16,12 +16,12 @@ from typing import NamedTuple
 import numpy as np
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.serialization import serialize_message
 
 from fwuav_sim import topics
 from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
-from fwuav_sim.geometry import body_dimensions, butterfly
-from fwuav_sim.model.kinematics import joint_motion
+from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.scenario import ScenarioError, load_scenario, reference_of, with_variant
 from fwuav_sim.tracking import reference_rows
@@ -90,9 +90,11 @@ class SimNode(Node):
         self.settings = replace(self.settings, delta_rates=values["delta_rates"] or scenario.delta_rates)
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
-        self.dims = body_dimensions()
         self.frames = topics.frames(values["frame_prefix"] if values["frame_prefix"] != "auto"
                                     else topics.frame_prefix(self.get_namespace()))
+        # the butterfly in its TF frames: the same message every period, serialized once
+        self.markers = serialize_message(ros_io.marker_array(local_bodies(scenario.model.params, body_dimensions()),
+                                                             self.frames))
         self.mu_m = np.asarray(scenario.model.params.mu_i, dtype=float)  # the appendages' joints [m, body]
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()
@@ -240,11 +242,8 @@ class SimNode(Node):
         pub["tf"].publish(rows["tf" if with_body else "tf_joints"][row])
 
     def publish_markers(self) -> None:
-        s = self.session
-        t = np.array([s.period_start_s])
-        joints = joint_motion(s.scenario.kinematics, t)  # Delta = 0 at a boundary: the angles need no command
-        b = butterfly(s.scenario.model.params, self.dims, s.state, joints)
-        self.pub["markers"].publish(ros_io.marker_array(b, s.period_start_s, self.frames.ned))
+        """The butterfly's markers, again every period (latched: a late viewer or a bag cut anywhere has them)."""
+        self.pub["markers"].publish(self.markers)
 
     # -- the run -----------------------------------------------------------------------------
     def run(self, stop) -> int:
