@@ -8,8 +8,8 @@ QoS (see docs/nodes.md, "Topics and QoS"):
   reliable, volatile, keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind
   loses nothing. The boundary state is the body state at each period boundary only (substep 0), what a
   controller needs: one message per period instead of every substep (docs/nodes.md);
-- command, controller status, markers, simulator info: reliable, transient-local, keep-last 1 (command
-  and status: 8, COMMAND_QOS), so no command is lost in the exchange (a controller ahead sends up to
+- command, controller status, markers, simulator info: reliable, transient-local, keep-last 1 (command,
+  status and markers: 8), so no command is lost in the exchange (a controller ahead sends up to
   N + 1 at once) and a late joiner receives the last ones (a controller started after the simulator
   still gets its contract). A command publisher must be reliable and transient local: a volatile one
   never delivers to the simulator's reader.
@@ -93,7 +93,11 @@ QOS: dict[str, Qos] = {key: (LATCHED_QOS if key in LATCHED else STREAM_QOS) for 
 QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
            tf=STREAM_QOS,  # tf2_ros' broadcaster keeps 100; 1000 as the other streams, so a recorder that
            # falls a period behind loses none (measured: 1 of 1011 lost at 100, under load)
-           tf_static=Qos(reliable=True, transient_local=True, depth=1))  # as its StaticTransformBroadcaster
+           tf_static=Qos(reliable=True, transient_local=True, depth=1),  # as its StaticTransformBroadcaster
+           # latched, but a reliable keep-last-1 writer drops a sample not yet acknowledged when the next one
+           # is written: a recorder a period behind lost one of 10 markers in 2 of 14 fast open-loop bags.
+           # The message is the same every period, so a late joiner's 8 copies are one butterfly.
+           markers=Qos(reliable=True, transient_local=True, depth=8))
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]
 
