@@ -67,8 +67,10 @@ def realtime_section(args) -> dict:
                          "period_wall_s": float(flight.T / rtf)})
             loads.append(_load())
             r, last = rows[-1], next((e for e in reversed(errors) if e is not None), float("nan"))
-            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'} (the simulator flew at {pace or float('nan'):.2f}x); "
-                  f"period {r['period_wall_s']:.3f} s wall, solves median "
+            flew = f"the simulator flew at {pace:.2f}x" if pace is not None else \
+                f"the simulator did not finish: exit status {run['sim_rc']}"
+            print(f"  {rtf:>5g}x: {'HELD' if held else 'LOST'} ({flew}); period {r['period_wall_s']:.3f} s of the "
+                  f"paced wall clock, solves median "
                   f"{r['solve_time_median_s'] or float('nan'):.3f} s, max {r['solve_time_max_s'] or float('nan'):.3f} s; "
                   f"late periods {flight.late or 'none'}; error at the last boundary reached {last:.4f}", flush=True)
     held = [r["real_time_factor"] for r in rows if r["held"]]
