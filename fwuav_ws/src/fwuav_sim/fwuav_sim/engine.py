@@ -67,6 +67,52 @@ IN_FLIGHT_PER_WORKER, IN_FLIGHT_MIN = 4, 16
 WINDOW_REFRESH_S = 2.0
 
 
+class SigintLatch:
+    """``with SigintLatch() as latch:``: SIGINT as Python's default (KeyboardInterrupt at once), that also
+    sets ``hit``; then ``latch.check()`` raises one that Python swallowed.
+
+    Why: Python only reports an exception raised inside a gc callback (``sys.unraisablehook``: "Exception
+    ignored in ..." and a traceback), and the scheduler of the embedded cluster, in this process, registers
+    one (distributed.gc.GCDiagnosis) that runs at every full collection: a Ctrl-C or SIGTERM landing there
+    was lost, with a traceback on the terminal (measured: a campaign flew on for 2 minutes after its
+    SIGTERM, tests/test_interrupts.py). While the latch is in place, such a KeyboardInterrupt is not
+    reported (it is raised at ``check``). Changes nothing outside the main thread or when SIGINT is not at
+    Python's default (ignored, or the caller's own handler)."""
+
+    def __init__(self) -> None:
+        self.hit = False
+        self._old = None
+        self._old_hook = None
+
+    def _handle(self, signum, frame) -> None:
+        self.hit = True
+        raise KeyboardInterrupt
+
+    def _unraisable(self, unraisable) -> None:
+        if not (self.hit and issubclass(unraisable.exc_type, KeyboardInterrupt)):
+            self._old_hook(unraisable)
+
+    def __enter__(self) -> "SigintLatch":
+        if threading.current_thread() is threading.main_thread() and \
+                signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+            self._old = signal.signal(signal.SIGINT, self._handle)
+            self._old_hook, sys.unraisablehook = sys.unraisablehook, self._unraisable
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._old is not None:
+            signal.signal(signal.SIGINT, self._old)
+            if sys.unraisablehook == self._unraisable:  # not replaced since
+                sys.unraisablehook = self._old_hook
+            self._old = self._old_hook = None
+
+    def check(self) -> None:
+        """KeyboardInterrupt if SIGINT came while the latch was in place and its KeyboardInterrupt has not
+        ended the block (Python swallowed it)."""
+        if self.hit:
+            raise KeyboardInterrupt
+
+
 class DeferredSigint:
     """``with DeferredSigint() as sigint: <one blocking Dask call>`` then ``sigint.check()``: while the
     block runs, SIGINT in the main thread only sets ``hit``; ``check()`` raises KeyboardInterrupt.
@@ -92,7 +138,7 @@ class DeferredSigint:
         if threading.current_thread() is not threading.main_thread():
             return self
         current = signal.getsignal(signal.SIGINT)
-        if current is signal.default_int_handler:
+        if current is signal.default_int_handler or isinstance(getattr(current, "__self__", None), SigintLatch):
             self._old = signal.signal(signal.SIGINT, self._handle)
         elif isinstance(getattr(current, "__self__", None), DeferredSigint):
             self._outer = current.__self__
@@ -314,7 +360,8 @@ class Engine:
         scheduler, not a million. A function that raises yields Done with ``error`` set (the others go
         on). Leaving the loop early (break, an exception, Ctrl-C) cancels whatever has not finished. The
         wait between items is a ``time.sleep`` poll, where a Ctrl-C raises KeyboardInterrupt at once;
-        the Dask calls (a result, the cancel) hold it until they return (``_blocking``).
+        the Dask calls (a result, the cancel) hold it until they return (``_blocking``); one that Python
+        swallowed (SigintLatch) is raised at the next poll.
         """
         from distributed import as_completed
 
@@ -336,9 +383,11 @@ class Engine:
                 pass
             return time.monotonic()
 
+        latch = SigintLatch().__enter__()  # left in the finally below (a generator: no with-block across yield)
         filled = fill()
         try:
             while not finished.is_empty():
+                latch.check()  # a Ctrl-C that Python swallowed since the last look (SigintLatch)
                 if time.monotonic() - filled > WINDOW_REFRESH_S:
                     filled = fill()
                 if not finished.has_ready():
@@ -354,6 +403,7 @@ class Engine:
                 submit_next()
                 yield Done(i, item, result, error)
         finally:
+            latch.__exit__()
             if futures and self.client is not None:  # submitted, not finished
                 try:
                     _blocking(self.client.cancel, [f for _, _, f in futures.values()])

@@ -94,6 +94,41 @@ def test_ctrl_c_while_the_caller_handles_an_item_stops_the_loop_there(engine, it
     assert [d.result for d in engine.map_unordered(_negate, [5])] == [-5]
 
 
+def test_a_ctrl_c_that_python_swallowed_in_a_gc_callback_stops_the_loop_at_its_next_poll(engine, capfd, monkeypatch):
+    """Python only reports an exception raised inside a gc callback (sys.unraisablehook: a traceback), and
+    the embedded scheduler registers one in this process: a Ctrl-C (or SIGTERM) handled there used to be
+    lost, with a traceback, and the loop flew on (a campaign for 2 minutes). Here it lands in a gc callback
+    while the caller handles the first item: nothing is printed and the loop stops at its next look, before
+    the second item."""
+    import gc
+    import sys
+
+    handled, reported = [], []
+
+    def callback(phase, info):  # the signal is handled as os.kill returns: inside this callback
+        if phase == "start" and handled == [1]:
+            handled.append("signal sent")
+            os.kill(os.getpid(), signal.SIGINT)
+
+    capfd.readouterr()
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: reported.append(u.exc_type))  # what Python would print
+    gc.callbacks.append(callback)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            for done in engine.map_unordered(_negate, [1, 2]):
+                handled.append(done.item)
+                gc.collect()
+                handled.append("after the collection")  # reached only if the collection swallowed it
+    finally:
+        gc.callbacks.remove(callback)
+    assert handled == [1, "signal sent", "after the collection"], handled
+    assert reported == [], reported
+    err = capfd.readouterr().err
+    assert "Traceback" not in err and "Exception ignored" not in err, err
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert [d.result for d in engine.map_unordered(_negate, [5])] == [-5]
+
+
 def test_an_inner_deferral_sees_the_outer_ones_signal():
     with DeferredSigint() as outer:
         with DeferredSigint() as inner:
