@@ -167,9 +167,12 @@ def _blocking(call: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
 
 def first_done(futures: set) -> tuple[set, set]:
     """(done, not done) once one of the futures (Dask's or concurrent.futures') has finished; waits by
-    polling ``done()`` (no Dask call) every ``POLL_S``."""
-    while not any(f.done() for f in futures):
-        time.sleep(POLL_S)
+    polling ``done()`` (no Dask call) every ``POLL_S``, where a Ctrl-C that Python swallowed meanwhile is
+    raised (SigintLatch)."""
+    with SigintLatch() as latch:
+        while not any(f.done() for f in futures):
+            latch.check()
+            time.sleep(POLL_S)
     done = {f for f in futures if f.done()}
     return done, set(futures) - done
 
