@@ -207,6 +207,10 @@ def test_a_transform_layout_matches_rclpy_byte_for_byte_where_rclpy_sets_every_b
 
 
 def test_frame_prefix_of_a_namespace():
+    assert topics.vehicle_frames("auto", "/uav1").ned == "uav1/fwuav_ned"  # the nodes' frame_prefix parameter
+    assert topics.vehicle_frames("auto", "/").ned == topics.INERTIAL_FRAME
+    assert topics.vehicle_frames("b7/", "/uav1").body == "b7/fwuav_body"  # given: the namespace does not matter
+    assert ros_io.path_message(np.zeros((2, 3)), 0.0, "uav1/fwuav_ned").header.frame_id == "uav1/fwuav_ned"
     assert topics.frame_prefix("/") == ""
     assert topics.frame_prefix("/uav1") == "uav1/"
     assert topics.frames("uav1/").base_link == "uav1/base_link"

@@ -77,6 +77,8 @@ def test_each_vehicle_has_its_own_frames_under_one_world(two_vehicles):
         for child in ("wing_right", "wing_left", "abdomen"):
             assert edges[(f"{v}/fwuav_body", f"{v}/{child}")] == PERIODS * S + 1
         assert edges[("world", f"{v}/odom")] == 1
+        info = [msg for _, msg in decoded(both, {f"/{v}/fwuav/simulator_info"})]
+        assert [m.header.frame_id for m in info] == [f"{v}/fwuav_ned"]  # the vehicle's own NED frame
         assert edges[(f"{v}/odom", f"{v}/fwuav_ned")] == 1
         assert edges[(f"{v}/fwuav_body", f"{v}/base_link")] == 1
     assert all(e[0] == "world" or e[0].split("/")[0] == e[1].split("/")[0] for e in edges), edges

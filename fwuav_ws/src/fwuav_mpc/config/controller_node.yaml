@@ -33,6 +33,8 @@ fwuav_controller:
     path: ""
     # threads of the compiled flight model in this process; 0: numba's default (one per core); 1 leaves the other cores to the simulator and the recorder in a free-running loop (an integer in [0, 256])
     kernel_threads: 0
+    # prefix of this vehicle's TF frame names (e.g. uav1/), for the path's frame; auto: the node's namespace (/uav1 -> uav1/, none at the root), as the simulator's; docs/ros2.md, Frames (a string)
+    frame_prefix: auto
     # prediction horizon [periods] (an integer in [1, 10])
     horizon_periods: 2
     # MPC problem: paper (sixth control on psi_0, |Delta| <= 0.2) | authors (their code: sixth control on psi_m, Delta changes <= 0.05 rad per interval, |Delta| <= 0.25; fly it with sim_node sixth_control:=psi_m); docs/model.md §8 (a string)

@@ -76,6 +76,12 @@ def frames(prefix: str = "") -> Frames:
                                                       "wing_left", "abdomen")))
 
 
+def vehicle_frames(frame_prefix_param: str, namespace: str) -> Frames:
+    """The frames of the vehicle of a node: its ``frame_prefix`` parameter, or with 'auto' the prefix of its
+    namespace (frame_prefix)."""
+    return frames(frame_prefix(namespace) if frame_prefix_param == "auto" else frame_prefix_param)
+
+
 def frame_prefix(namespace: str) -> str:
     """A node namespace's frame prefix: '/uav1' -> 'uav1/', '/' -> '' (as robot_state_publisher's
     frame_prefix is set per robot)."""

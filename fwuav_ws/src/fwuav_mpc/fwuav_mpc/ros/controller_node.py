@@ -37,6 +37,7 @@ from rclpy.node import Node
 
 from fwuav_msgs.srv import SetPath
 
+from fwuav_sim import topics
 from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.model.params import ParameterError
@@ -80,6 +81,8 @@ COMMON = [
           "them first). Empty: hover the reference; a path can also be given later, service fwuav/set_path"),
     Param("kernel_threads", 0, "threads of the compiled flight model in this process; 0: numba's default (one per "
           "core); 1 leaves the other cores to the simulator and the recorder in a free-running loop", (0, 256)),
+    Param("frame_prefix", "auto", "prefix of this vehicle's TF frame names (e.g. uav1/), for the path's frame; "
+          "auto: the node's namespace (/uav1 -> uav1/, none at the root), as the simulator's; docs/ros2.md, Frames"),
 ]
 #: The real-time MPC's settings (controller rt-mpc only; control/realtime.py, docs/mpc.md).
 RT_MPC = [
@@ -147,6 +150,7 @@ class ControllerNode(Node):
         table = [replace(p, default=default_controller) if p.name == "controller" else p for p in PARAMS]
         v = node_runtime.declare(self, table)
         self.spec = v["controller"]
+        self.frames = topics.vehicle_frames(v["frame_prefix"], self.get_namespace())
         if v["kernel_threads"]:
             numba.set_num_threads(min(v["kernel_threads"], numba.config.NUMBA_NUM_THREADS))
         self.setup = setup_of(v)
@@ -211,7 +215,7 @@ class ControllerNode(Node):
     def _publish_path(self) -> None:
         """The plan's reference track on fwuav/path (latched): one pose per period start, and its end."""
         origins = np.array([r.origin_m for r in self.plan.references[self.path_first:]] + [self.plan.end_m])
-        self.pub["path"].publish(ros_io.path_message(origins, 0.0))
+        self.pub["path"].publish(ros_io.path_message(origins, 0.0, self.frames.ned))
 
     def _on_set_path(self, request, response):
         """fwuav/set_path: a new path (its text) from the next period not yet answered, starting where the

@@ -73,9 +73,9 @@ def status_message(period_index: int, stamp_s: float, solve_time_s: float, itera
     return status
 
 
-def simulator_info_message(contract: dict, stamp_s: float) -> SimulatorInfo:
-    """/fwuav/simulator_info from the simulator's contract (session.contract)."""
-    msg = SimulatorInfo(header=Header(stamp=stamp(stamp_s), frame_id=INERTIAL_FRAME), **contract)
+def simulator_info_message(contract: dict, stamp_s: float, frame_id: str = INERTIAL_FRAME) -> SimulatorInfo:
+    """/fwuav/simulator_info from the simulator's contract (session.contract), in the vehicle's NED frame."""
+    msg = SimulatorInfo(header=Header(stamp=stamp(stamp_s), frame_id=frame_id), **contract)
     return msg
 
 
@@ -236,11 +236,12 @@ def static_transforms(frames: topics.Frames, stamp_s: float = 0.0) -> TFMessage:
     return out
 
 
-def path_message(origins_m: np.ndarray, stamp_s: float) -> NavPath:
-    """A path's reference track as nav_msgs/Path in the inertial frame: one pose per period, at the point
-    where its reference orbit's period starts (origins (N, 3) [m, NED]); identity orientations."""
+def path_message(origins_m: np.ndarray, stamp_s: float, frame_id: str = INERTIAL_FRAME) -> NavPath:
+    """A path's reference track as nav_msgs/Path in the vehicle's inertial frame ``frame_id`` (its frame
+    prefix: topics.Frames.ned): one pose per period, at the point where its reference orbit's period starts
+    (origins (N, 3) [m, NED]); identity orientations."""
     out = NavPath()
-    out.header.stamp, out.header.frame_id = stamp(stamp_s), INERTIAL_FRAME
+    out.header.stamp, out.header.frame_id = stamp(stamp_s), frame_id
     for o in np.asarray(origins_m, dtype=float):
         ps = PoseStamped()
         ps.header = out.header

@@ -90,8 +90,7 @@ class SimNode(Node):
         self.settings = replace(self.settings, delta_rates=values["delta_rates"] or scenario.delta_rates)
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
-        self.frames = topics.frames(values["frame_prefix"] if values["frame_prefix"] != "auto"
-                                    else topics.frame_prefix(self.get_namespace()))
+        self.frames = topics.vehicle_frames(values["frame_prefix"], self.get_namespace())
         # the butterfly in its TF frames: the same message every period, serialized once
         self.markers = serialize_message(ros_io.marker_array(local_bodies(scenario.model.params, body_dimensions()),
                                                              self.frames))
@@ -110,7 +109,7 @@ class SimNode(Node):
         self.orbits: dict[str, Track] = {}  # a path's orbits, by the name the commands give
         self.references: dict[int, Track | None] = {}  # period -> the orbit its command named
         self.track = Track(None, self.X_ref, self.displacement_m, None)  # what the next boundary is measured against
-        self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0))
+        self.pub["simulator_info"].publish(ros_io.simulator_info_message(self.contract, 0.0, self.frames.ned))
         self.pub["tf_static"].publish(ros_io.static_transforms(self.frames))
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
