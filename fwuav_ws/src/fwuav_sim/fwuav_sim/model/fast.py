@@ -26,6 +26,7 @@ import hashlib
 import math
 from dataclasses import fields
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange, typeof
@@ -373,6 +374,19 @@ def f_a_share(Q_bi, mu_i, v_b, omega_b, Omega_i, span_sign, r, cw, rho, paper):
 
 
 @njit(**JIT)
+def appendage(tab, row, body, a):
+    """Appendage a (0 = R, 1 = L, 2 = A) at joint-table row ``row``: Q_i (9-tuple), Omega_i, dOmega_i
+    (3-tuples), and its constants m_i, J_i, nu_i, mu_i from ``body``."""
+    o = 15 * a
+    Q = (tab[row, o], tab[row, o + 1], tab[row, o + 2], tab[row, o + 3], tab[row, o + 4],
+         tab[row, o + 5], tab[row, o + 6], tab[row, o + 7], tab[row, o + 8])
+    w = (tab[row, o + 9], tab[row, o + 10], tab[row, o + 11])
+    dw = (tab[row, o + 12], tab[row, o + 13], tab[row, o + 14])
+    return (Q, w, dw, body[M_I + a], mat9(body, J_I + 9 * a), vec3(body, NU_I + 3 * a),
+            vec3(body, MU_I + 3 * a))
+
+
+@njit(**JIT)
 def reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero):
     """x_ddot [m/s^2, inertial] and domega_b/dt [rad/s^2, body] of the reduced dynamics (paper
     Prop. 4; docs/model.md §5), as dynamics.reduced_dynamics. R_wb body to world (9-tuple), x_dot
@@ -387,13 +401,7 @@ def reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero):
     b_x = scale(m * g, e3_b)  # x_dot rows of the right-hand side (f_g of the total mass first)
     b_b = (0.0, 0.0, 0.0)  # omega_b rows plus Q_i times the joint rows ([I, -C], Prop. 4)
     for a in range(3):
-        o = 15 * a
-        Q = (tab[row, o], tab[row, o + 1], tab[row, o + 2], tab[row, o + 3], tab[row, o + 4],
-             tab[row, o + 5], tab[row, o + 6], tab[row, o + 7], tab[row, o + 8])
-        w = (tab[row, o + 9], tab[row, o + 10], tab[row, o + 11])
-        dw = (tab[row, o + 12], tab[row, o + 13], tab[row, o + 14])
-        m_i, J_i = body[M_I + a], mat9(body, J_I + 9 * a)
-        nu_i, mu_i = vec3(body, NU_I + 3 * a), vec3(body, MU_I + 3 * a)
+        Q, w, dw, m_i, J_i, nu_i, mu_i = appendage(tab, row, body, a)
         ms, mq, D_i = J_g_share(Q, m_i, J_i, nu_i, mu_i)
         sigma = add(sigma, ms)
         gamma = add(gamma, add(ms, mq))
@@ -703,13 +711,7 @@ def diagnostics_row(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero, ta
     v_b, a_b = mtv(R_wb, x_dot), mtv(R_wb, x_ddot)
     e3_b = (R_wb[6], R_wb[7], R_wb[8])
     for a in range(3):
-        o = 15 * a
-        Q = (tab[row, o], tab[row, o + 1], tab[row, o + 2], tab[row, o + 3], tab[row, o + 4],
-             tab[row, o + 5], tab[row, o + 6], tab[row, o + 7], tab[row, o + 8])
-        w = (tab[row, o + 9], tab[row, o + 10], tab[row, o + 11])
-        dw = (tab[row, o + 12], tab[row, o + 13], tab[row, o + 14])
-        m_i, J_i = body[M_I + a], mat9(body, J_I + 9 * a)
-        nu_i, mu_i = vec3(body, NU_I + 3 * a), vec3(body, MU_I + 3 * a)
+        Q, w, dw, m_i, J_i, nu_i, mu_i = appendage(tab, row, body, a)
         _, p_i = J_g_xi_share(Q, m_i, J_i, nu_i, mu_i, v_b, omega_b, w)
         _, _, L_i = L_g_xi_share(Q, m_i, J_i, nu_i, mu_i, v_b, omega_b, w)
         _, _, Jd_i = J_g_dOmega_share(Q, m_i, J_i, nu_i, mu_i, dw)
@@ -780,22 +782,49 @@ def _groups(kin, delta, t0, h, B: int):
             c(h[first]), c(group.reshape(-1), dtype=np.int64))
 
 
+class _Inputs(NamedTuple):
+    """What rollout and diagnostics pass to the kernels (in this order, as they unpack it)."""
+
+    kp: np.ndarray  #: kinematics rows per group (_groups), with knots, d_t0, d_dt, t0_g, h_g
+    knots: np.ndarray
+    d_t0: np.ndarray
+    d_dt: np.ndarray
+    t0_g: np.ndarray
+    h_g: np.ndarray
+    group: np.ndarray  #: each trajectory's group
+    sixth_m: bool  #: the sixth control acts on psi_m (for the whole batch)
+    rates: bool  #: dDelta/dt enters the joint motion
+    joint_table: object  #: joint_table_parallel or joint_table_serial
+    body: np.ndarray  #: body_constants
+    r: np.ndarray  #: span stations and chord weights
+    cw: np.ndarray
+    paper: bool  #: the paper's aerodynamic variant
+    aero: bool  #: aerodynamics on
+
+
+def _inputs(model, kin, delta, t0, h, B: int) -> _Inputs:
+    """The kernels' inputs for B trajectories: the groups (_groups), the batch's Delta choices, the
+    joint-table kernel, and the model's constants."""
+    kp, knots, d_t0, d_dt, t0_g, h_g, group = _groups(kin, delta, t0, h, B)
+    sixth_m = delta is not None and delta.sixth == "psi_m"  # one choice per DeltaSchedule (batch)
+    rates = delta is None or delta.rates == "with"
+    # The compiled variant depends on the batch only, never on the thread count, so that a result is
+    # the same bits on any number of cores (fastmath's reassociation compiles the two differently).
+    joint_table = joint_table_parallel if kp.shape[0] > 1 else joint_table_serial
+    r, cw = np.ascontiguousarray(model.quad.r), np.ascontiguousarray(model.quad.cw)
+    return _Inputs(kp, knots, d_t0, d_dt, t0_g, h_g, group, sixth_m, rates, joint_table, body_constants(model.params),
+                   r, cw, model.aero.variant == "paper", bool(model.aero.enabled))
+
+
 def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
     """Integrate every trajectory whose row 0 is valid over n_steps, writing rows 1.. of ``out``
     (x, R, x_dot, Omega, each (B, n_steps + 1, ...)) and counting valid rows in ``n_valid``."""
     B = h.shape[0]
     tab_ = model.tableau
     s = tab_.c.size
-    kp, knots, d_t0, d_dt, t0_g, h_g, group = _groups(kin, delta, t0, h, B)
-    sixth_m = delta is not None and delta.sixth == "psi_m"  # one choice per DeltaSchedule (batch)
-    rates = delta is None or delta.rates == "with"
+    (kp, knots, d_t0, d_dt, t0_g, h_g, group, sixth_m, rates, joint_table, body, r, cw, paper,
+     aero) = _inputs(model, kin, delta, t0, h, B)
     U = kp.shape[0]
-    # The compiled variant depends on the batch only, never on the thread count, so that a result is
-    # the same bits on any number of cores (fastmath's reassociation compiles the two differently).
-    joint_table = joint_table_parallel if U > 1 else joint_table_serial
-    body = body_constants(model.params)
-    r, cw = np.ascontiguousarray(model.quad.r), np.ascontiguousarray(model.quad.cw)
-    paper, aero = model.aero.variant == "paper", bool(model.aero.enabled)
     A, bw, c = (np.ascontiguousarray(a, dtype=float) for a in (tab_.a, tab_.b, tab_.c))
     chunk = max(1, min(n_steps, TABLE_ROWS // (U * s)))
     table = np.empty((U * chunk * s, N_JOINT))
@@ -820,14 +849,9 @@ def diagnostics(model, kin, h, t0, delta, out, n_valid) -> dict[str, np.ndarray]
     (B, N, 2, 3), Q (B, N, 3, 3, 3), NaN at the rows past n_valid. Called after ``rollout`` on the same
     arguments (which loaded the joint-table kernels in their order: _load_in_order)."""
     B, N = out["x"].shape[:2]
-    kp, knots, d_t0, d_dt, t0_g, h_g, group = _groups(kin, delta, t0, h, B)
-    sixth_m = delta is not None and delta.sixth == "psi_m"
-    rates = delta is None or delta.rates == "with"
+    (kp, knots, d_t0, d_dt, t0_g, h_g, group, sixth_m, rates, joint_table, body, r, cw, paper,
+     aero) = _inputs(model, kin, delta, t0, h, B)
     U = kp.shape[0]
-    joint_table = joint_table_parallel if U > 1 else joint_table_serial
-    body = body_constants(model.params)
-    r, cw = np.ascontiguousarray(model.quad.r), np.ascontiguousarray(model.quad.cw)
-    paper, aero = model.aero.variant == "paper", bool(model.aero.enabled)
     c = np.zeros(1)  # the stored rows themselves: one "stage" at c = 0
     res = {"tau": np.full((B, N, 3, 3), np.nan), "F": np.full((B, N, 2, 3), np.nan),
            "M": np.full((B, N, 2, 3), np.nan), "power": np.full((B, N, 3), np.nan),
