@@ -18,7 +18,7 @@ from processes import Proc
 
 from fwuav_sim.offline import simulate_to_files
 from fwuav_sim.bag import BagReader, decoded
-from fwuav_sim.scenario import resolve
+from fwuav_sim.scenario import load_scenario, resolve
 
 HELPERS = Path(__file__).resolve().parent / "helpers"
 S = 100  # substeps per period
@@ -350,3 +350,8 @@ def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, 
     assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods,
                       "/fwuav/boundary_state": periods + 1, "/fwuav/simulator_info": 1,
                       "/tf": periods * S + 1 + periods, "/tf_static": 1}, counts  # /tf: + the joints' at row 0
+    # each body state logged at the /clock of about its own substep (Drain.take; DDS does not order two topics'
+    # deliveries, so its /clock may come a substep or so after it): never a period or more before its stamp
+    T_ns = round(float(load_scenario("hover_abdomen").kinematics.T) * 1e9)
+    for m, msg in decoded(bag, {"/fwuav/body_state"}):
+        assert m.log_time_ns > round(msg.time_s * 1e9) - T_ns, (m.log_time_ns, msg.time_s)

@@ -150,6 +150,8 @@ STOP_POLL_S = 0.1
 #: How often the executor serves the node's timer (topic discovery) and parameter services [s]: the
 #: messages themselves are taken by Drain, not the executor.
 SERVICE_PERIOD_S = 0.05
+#: Longest final drain at a stop [s] (a safety net: the queues hold at most READER_DEPTH each).
+FINAL_DRAIN_S = 5.0
 
 
 class Drain:
@@ -169,11 +171,16 @@ class Drain:
     def _refresh(self) -> None:
         subs = [(topic, sub) for topic, sub in self.node.subs.items() if sub is not None]
         if len(subs) != len(self.subs) or self.wait_set is None:
-            self.subs = subs
+            clock = topics.topic("clock")
+            self.subs = sorted(subs, key=lambda ts: ts[0] != clock)  # /clock first: see take
             self.wait_set = self._rclpy.WaitSet(len(subs), 0, 0, 0, 0, 0, self.node.context.handle)
 
     def take(self, timeout_s: float) -> int:
-        """Wait up to ``timeout_s`` for a message, then record every waiting one; returns how many."""
+        """Wait up to ``timeout_s`` for a message, then record every waiting one; returns how many. The
+        queues are taken one message each in turn, /clock first (round_robin): a message's log time is the
+        last /clock taken, and a recorder behind by hundreds of messages that emptied one queue after the
+        other gave the body states of a whole flight the log time of its first /clock (found by a user's
+        Ctrl-C in the demo: 520 of 601 body states at one log time)."""
         self._refresh()
         ws, taken = self.wait_set, 0
         with self.node.context.handle:
@@ -182,17 +189,43 @@ class Drain:
                 ws.add_subscription(sub.handle)
             ws.wait(int(timeout_s * 1e9))
             ready = set(ws.get_ready_entities("subscription"))
-            for topic, sub in self.subs:
-                if sub.handle.pointer not in ready:
-                    continue
-                while True:
-                    with sub.handle:
-                        got = sub.handle.take_message(sub.msg_type, True)
-                    if got is None:
-                        break
-                    self.node._on_message(topic, got[0])
-                    taken += 1
+            takers = [(topic, self._taker(sub)) for topic, sub in self.subs if sub.handle.pointer in ready]
+            for topic, data in round_robin(takers):
+                self.node._on_message(topic, data)
+                taken += 1
         return taken
+
+    @staticmethod
+    def _taker(sub):
+        def take_one():
+            with sub.handle:
+                got = sub.handle.take_message(sub.msg_type, True)
+            return None if got is None else got[0]
+        return take_one
+
+    def take_all(self, limit_s: float = FINAL_DRAIN_S) -> int:
+        """Record what is still waiting (at a stop: the publishers may be gone, their samples are here), up
+        to ``limit_s`` (a safety net); returns how many."""
+        end, total = time.monotonic() + limit_s, 0
+        while time.monotonic() < end:
+            n = self.take(0.0)
+            if n == 0:
+                break
+            total += n
+        return total
+
+
+def round_robin(takers):
+    """(topic, message) from ``takers`` [(topic, take_one)], one message of each queue in turn until every
+    ``take_one()`` has returned None (that queue is then left alone)."""
+    while takers:
+        still = []
+        for topic, take_one in takers:
+            data = take_one()
+            if data is not None:
+                yield topic, data
+                still.append((topic, take_one))
+        takers = still
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -217,6 +250,7 @@ def main(argv: list[str] | None = None) -> int:
                 executor.spin_once(timeout_sec=0)
                 served = time.monotonic()
     finally:
+        drain.take_all()  # what arrived before the stop and is not taken yet (a recorder behind its publishers)
         node.close()
         counts = node.bag.message_counts()
         node.get_logger().info(f"closed {node.bag.mcap_path}: {sum(counts.values())} messages on {len(counts)} topics")
