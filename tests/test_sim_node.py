@@ -17,6 +17,7 @@ import known_delta
 from processes import Proc
 
 from fwuav_sim.offline import simulate_to_files
+from fwuav_sim import topics
 from fwuav_sim.bag import BagReader, decoded
 from fwuav_sim.scenario import load_scenario, resolve
 
@@ -350,8 +351,12 @@ def test_a_recorder_stopped_as_the_simulator_ends_keeps_every_message(tmp_path, 
     assert counts == {**{t: periods * S + 1 for t in streams}, "/fwuav/markers": periods,
                       "/fwuav/boundary_state": periods + 1, "/fwuav/simulator_info": 1,
                       "/tf": periods * S + 1 + periods, "/tf_static": 1}, counts  # /tf: + the joints' at row 0
-    # each body state logged at the /clock of about its own substep (Drain.take; DDS does not order two topics'
-    # deliveries, so its /clock may come a substep or so after it): never a period or more before its stamp
-    T_ns = round(float(load_scenario("hover_abdomen").kinematics.T) * 1e9)
-    for m, msg in decoded(bag, {"/fwuav/body_state"}):
-        assert m.log_time_ns > round(msg.time_s * 1e9) - T_ns, (m.log_time_ns, msg.time_s)
+    # each stamped stream's message logged at its own substep's time at the earliest (RecordNode.log_time_ns:
+    # DDS does not order two topics' deliveries, and a /clock a period late gave a body state of 0.147 s the
+    # log time 0.062 s on a fresh machine), and the log times never go back (what replay paces by)
+    streams = {f"/{topics.TOPICS[k].name}" for k in topics.SUBSTEP_STREAMS}
+    logged = [m.log_time_ns for m in BagReader(bag).messages()]
+    assert all(np.diff(logged) >= 0), "log times go back"
+    for m, msg in decoded(bag, streams):
+        stamp_ns = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        assert m.log_time_ns >= stamp_ns, (m.topic, m.log_time_ns, stamp_ns)

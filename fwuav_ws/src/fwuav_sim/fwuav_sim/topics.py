@@ -104,6 +104,10 @@ QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
            # is written: a recorder a period behind lost one of 10 markers in 2 of 14 fast open-loop bags.
            # The message is the same every period, so a late joiner's 8 copies are one butterfly.
            markers=Qos(reliable=True, transient_local=True, depth=8))
+#: The simulator's streams of one message per substep (the boundary state: per period), each stamped with
+#: its substep's simulation time (header.stamp, the /clock published just before it): the recorder logs
+#: them at that time at the latest (record_node, "log time").
+SUBSTEP_STREAMS = ("body_state", "boundary_state", "odometry", "wing_state", "diagnostics", "tracking_error")
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]
 

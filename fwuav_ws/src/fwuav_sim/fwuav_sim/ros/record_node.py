@@ -4,7 +4,8 @@ Subscribes (serialized, no deserialization) to every fwuav topic and /clock from
 any other topic under the recorded prefixes as it appears; writes a rosbag2 MCAP bag with
 ``bag.BagWriter``. SIGINT/SIGTERM close the bag (summary, index, metadata.yaml). Log and
 publish times are simulation time (the last /clock received, as ``ros2 bag record
---use-sim-time``) or wall time. Messages are taken in batches after one wait (``Drain``), not one per
+--use-sim-time``, and for the simulator's stamped streams their own stamp if later: see
+``RecordNode.log_time_ns``) or wall time. Messages are taken in batches after one wait (``Drain``), not one per
 executor callback.
 """
 from __future__ import annotations
@@ -28,7 +29,8 @@ PARAMS = [
     Param("output", "", "bag directory to create (must not exist or be empty)"),
     Param("prefixes", topics.RECORD_PREFIXES, "record every topic whose name starts with one of these; a "
           "prefix without a leading / is in the recorder's namespace (fwuav/ under __ns:=/uav1 is /uav1/fwuav/)"),
-    Param("time_source", "clock", "log time of each message: clock (last /clock, simulation time) | wall"),
+    Param("time_source", "clock", "log time of each message: clock (simulation time: the last /clock, or a "
+          "simulator stream's stamp if later) | wall"),
     Param("chunk_bytes", 262144, "close an MCAP chunk at this uncompressed size [bytes]", (1024, 1 << 30)),
     Param("chunk_seconds", 1.0, "close an MCAP chunk at the latest this long after its first message [s]",
           (0.01, 3600.0)),
@@ -41,8 +43,9 @@ _POLICY = {"history": {0: "system_default", 1: "keep_last", 2: "keep_all", 3: "u
            "reliability": {1: "reliable", 2: "best_effort"}, "durability": {1: "transient_local", 2: "volatile"}}
 
 
-def _clock_ns(cdr: bytes) -> int:
-    """builtin_interfaces/Time of a serialized rosgraph_msgs/Clock (4-byte CDR header, int32, uint32)."""
+def _leading_time_ns(cdr: bytes) -> int:
+    """The builtin_interfaces/Time that starts a serialized message: a rosgraph_msgs/Clock's clock, a
+    std_msgs/Header's stamp (4-byte CDR encapsulation header, then int32 sec, uint32 nanosec)."""
     sec, nanosec = struct.unpack_from("<iI" if cdr[1] == 1 else ">iI", cdr, 4)
     return sec * 1_000_000_000 + nanosec
 
@@ -85,6 +88,7 @@ class RecordNode(Node):
                              compression="" if v["compression"] == "none" else v["compression"])
         self.last_clock_ns = 0
         self.last_log_ns = 0
+        self.stamped: set[str] = set()  # recorded topics that are a simulator's SUBSTEP_STREAMS
         self.channels: dict[str, int] = {}
         self.types: dict[str, str] = {}
         self.subs = {}
@@ -100,6 +104,9 @@ class RecordNode(Node):
 
     def _subscribe(self, topic: str, type_name: str, qos: QoSProfile) -> None:
         self.types[topic] = type_name
+        if any(topic.endswith("/" + topics.TOPICS[k].name) and type_name == topics.TOPICS[k].type_name
+               for k in topics.SUBSTEP_STREAMS):  # any vehicle's (/uav1/fwuav/body_state too)
+            self.stamped.add(topic)
         cb = (lambda data, t=topic: self._on_message(t, data))  # Drain takes most; the executor, any between
         self.subs[topic] = self.create_subscription(ros_io.msg_class(type_name), topic, cb, qos, raw=True)
 
@@ -120,11 +127,27 @@ class RecordNode(Node):
                 self.get_logger().warning(f"{topic}: type {types[0]} not importable, not recorded ({exc})")
                 self.subs[topic] = None
 
-    def _on_message(self, topic: str, data: bytes) -> None:
+    def log_time_ns(self, topic: str, data: bytes) -> int:
+        """The log (and publish) time of a message just taken [ns]: with time_source clock, the simulation
+        time the recorder knows to have been reached, the last /clock taken or, for a simulator's stamped
+        stream (topics.SUBSTEP_STREAMS), the message's own stamp if later; never earlier than the previous
+        message's. DDS does not order two topics' deliveries: a /clock can arrive a period or more after the
+        body state published just after it (a fresh machine's CI: a body state of 0.147 s logged at 0.062 s;
+        a three-process demo: 328 of 401 body states at one log time), and with the last /clock alone such
+        messages were logged before they were published."""
         if topic == topics.topic("clock"):
-            self.last_clock_ns = _clock_ns(data)
-        now = self.last_clock_ns if self.sim_time else time.time_ns()
+            self.last_clock_ns = _leading_time_ns(data)
+        if not self.sim_time:
+            now = time.time_ns()
+        elif topic in self.stamped:
+            now = max(self.last_clock_ns, _leading_time_ns(data))
+        else:
+            now = self.last_clock_ns
         self.last_log_ns = max(self.last_log_ns, now)
+        return self.last_log_ns
+
+    def _on_message(self, topic: str, data: bytes) -> None:
+        self.log_time_ns(topic, data)
         cid = self.channels.get(topic)
         if cid is None:
             cid = self.channels[topic] = self.bag.add_topic(topic, self.types[topic], _offered(self, topic))
