@@ -126,7 +126,7 @@ def test_right_hand_side_compiled_as_numpy(variant, aero, hover_abdomen, rng):
     ref = reduced_dynamics(model.params, model.aero, model.quad, R, x_dot, Om, jm)
     body = fast.body_constants(model.params)
     for b in range(B):
-        acc, dOm = fast.reduced_accel(tuple(R[b].ravel()), tuple(x_dot[b]), tuple(Om[b]), tab, b, body,
+        acc, dOm = fast.reduced_accel(tuple(R[b].ravel()), tuple(x_dot[b]), tuple(Om[b]), (0.0, 0.0, 0.0), tab, b, body,
                                       model.quad.r, model.quad.cw, variant == "paper", aero)
         for got, want in ((acc, ref.x_ddot[b]), (dOm, ref.Omega_dot[b])):
             assert np.abs(np.array(got) - want).max() <= 1e-13 * np.abs(want).max()

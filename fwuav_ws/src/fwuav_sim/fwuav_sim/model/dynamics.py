@@ -210,8 +210,11 @@ class Reduced(NamedTuple):
 
 def reduced_dynamics(params: MonarchParams, aero: AeroConfig, quad: SpanQuadrature, R: np.ndarray,
                      x_dot: np.ndarray, Omega: np.ndarray, joints: JointMotion,
-                     with_torques: bool = False) -> Reduced:
+                     with_torques: bool = False, wind_I: np.ndarray | None = None) -> Reduced:
     """xi1_dot = (J11 - C J21)^-1 [...] (paper eq. EL_xR) for prescribed Q_i, Omega_i, dOmega_i.
+
+    wind_I (B, 3) [m/s, inertial]: the air's velocity; the wings see x_dot - wind_I (docs/model.md §4.1),
+    everything else the inertial x_dot. None: still air.
 
     Written as [I, -C] (J xi_dot - ad* J xi + L xi - f_a - f_g) = 0 with xi2_dot known; the joint
     torques follow from the second block row: f_tau2 = (J xi_dot - ad* J xi + L xi - f_a - f_g)_2.
@@ -220,7 +223,8 @@ def reduced_dynamics(params: MonarchParams, aero: AeroConfig, quad: SpanQuadratu
     g = Config(np.zeros((B, 3)), R, joints.Q)
     xi = np.concatenate([x_dot, Omega, joints.Omega.reshape(B, 9)], axis=1)
     J = J_g(params, g)
-    loads = wing_loads(params, aero, quad, R, x_dot, Omega, joints.Q[:, :2], joints.Omega[:, :2])
+    x_dot_air = x_dot if wind_I is None else x_dot - wind_I
+    loads = wing_loads(params, aero, quad, R, x_dot_air, Omega, joints.Q[:, :2], joints.Omega[:, :2])
     f = f_a(params, g, loads) + f_g(params, g)
     L = L_g(K_g(params, g, xi))
     dxi2 = joints.dOmega.reshape(B, 9)

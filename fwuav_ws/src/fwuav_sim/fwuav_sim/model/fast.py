@@ -387,12 +387,14 @@ def appendage(tab, row, body, a):
 
 
 @njit(**JIT)
-def reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero):
+def reduced_accel(R_wb, x_dot, omega_b, w_I, tab, row, body, r, cw, paper, aero):
     """x_ddot [m/s^2, inertial] and domega_b/dt [rad/s^2, body] of the reduced dynamics (paper
     Prop. 4; docs/model.md §5), as dynamics.reduced_dynamics. R_wb body to world (9-tuple), x_dot
-    [m/s], omega_b [rad/s] (3-tuples); joints Q_bi, Omega_i, dOmega_i from tab[row]."""
+    [m/s], omega_b [rad/s], w_I the wind [m/s, inertial] (3-tuples; the wings see x_dot - w_I,
+    docs/model.md §4.1); joints Q_bi, Omega_i, dOmega_i from tab[row]."""
     m, g = body[M_TOTAL], body[GRAV]
     v_b = mtv(R_wb, x_dot)
+    v_air_b = mtv(R_wb, sub(x_dot, w_I))
     e3_b = (R_wb[6], R_wb[7], R_wb[8])  # R^T e3: gravity direction, body frame
     sigma = (0.0, 0.0, 0.0)  # sum m_i s_i
     gamma = sigma  # sum m_i (s_i + Q_i nu_i)
@@ -416,7 +418,7 @@ def reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero):
         b_b = add(b_b, sub(g_b, add(L_b, Jd_b)))
         r_i = sub(g_i, add(add(cross(w, p_i), L_i), Jd_i))  # ad*: -Omega_i x p_i
         if aero and a < 2:
-            QF, M_i = f_a_share(Q, mu_i, v_b, omega_b, w, 1.0 - 2.0 * a, r, cw, body[RHO], paper)
+            QF, M_i = f_a_share(Q, mu_i, v_air_b, omega_b, w, 1.0 - 2.0 * a, r, cw, body[RHO], paper)
             b_x = add(b_x, QF)
             b_b = add(b_b, cross(mu_i, QF))
             r_i = add(r_i, M_i)
@@ -616,13 +618,17 @@ def joint_table_parallel(kp, knots, d_t0, d_dt, t0, h, k0, n, c, out, sixth_m, r
 
 
 @njit(**JIT)
-def _rollout_one(b, group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
+def _rollout_one(b, group, tab, wgroup, wind, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
                  max_rate, out_x, out_R, out_xd, out_Om, n_valid, scratch):
     """Trajectory b, steps k0..k0+n-1 from row k0 of out_*: CG4 as integrator.step, stopping at the
-    first state outside the envelope. scratch (4, s, 3): stage derivatives, allocated by the caller."""
+    first state outside the envelope. scratch (4, s, 3): stage derivatives, allocated by the caller.
+    wind (W, n s, 3): the wind at each stage time of wind group wgroup[b] (W = 0: still air)."""
     s = A.shape[0]
     hb = h[b]
     base = group[b] * n * s
+    windy = wind.shape[0] > 0
+    wg = wgroup[b] if windy else 0
+    w_I = (0.0, 0.0, 0.0)
     x = (out_x[b, k0, 0], out_x[b, k0, 1], out_x[b, k0, 2])
     x_dot = (out_xd[b, k0, 0], out_xd[b, k0, 1], out_xd[b, k0, 2])
     omega_b = (out_Om[b, k0, 0], out_Om[b, k0, 1], out_Om[b, k0, 2])
@@ -640,7 +646,9 @@ def _rollout_one(b, group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_s
                     x_dot_s = axpy(aij, vec3(dv[j], 0), x_dot_s)
                     omega_s = axpy(aij, vec3(dw[j], 0), omega_s)
                     R_s = mm(R_s, exp_so3(scale(aij, vec3(ws[j], 0))))
-            x_ddot, domega = reduced_accel(R_s, x_dot_s, omega_s, tab, base + k * s + i, body, r, cw,
+            if windy:
+                w_I = vec3(wind[wg, k * s + i], 0)
+            x_ddot, domega = reduced_accel(R_s, x_dot_s, omega_s, w_I, tab, base + k * s + i, body, r, cw,
                                            paper, aero)
             for q in range(3):
                 dx[i, q] = x_dot_s[q]
@@ -673,24 +681,24 @@ def _rollout_one(b, group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_s
 
 
 @njit(**JIT)
-def rollout_serial(group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed, max_rate,
+def rollout_serial(group, tab, wgroup, wind, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed, max_rate,
                    out_x, out_R, out_xd, out_Om, n_valid):
     """Steps k0..k0+n-1 of every trajectory whose rows so far are all valid, one thread."""
     scratch = np.empty((4, A.shape[0], 3))
     for b in range(group.shape[0]):
         if n_valid[b] == k0 + 1:
-            _rollout_one(b, group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
+            _rollout_one(b, group, tab, wgroup, wind, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
                          max_rate, out_x, out_R, out_xd, out_Om, n_valid, scratch)
 
 
 @njit(parallel=True, **JIT)
-def rollout_parallel(group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed, max_rate,
+def rollout_parallel(group, tab, wgroup, wind, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed, max_rate,
                      out_x, out_R, out_xd, out_Om, n_valid):
     """As rollout_serial, trajectories spread over the threads (scratch per trajectory)."""
     for b in prange(group.shape[0]):
         if n_valid[b] == k0 + 1:
             scratch = np.empty((4, A.shape[0], 3))
-            _rollout_one(b, group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
+            _rollout_one(b, group, tab, wgroup, wind, k0, n, h, body, r, cw, paper, aero, A, bw, max_speed,
                          max_rate, out_x, out_R, out_xd, out_Om, n_valid, scratch)
 
 
@@ -700,15 +708,16 @@ def rollout_parallel(group, tab, k0, n, h, body, r, cw, paper, aero, A, bw, max_
 
 
 @njit(**JIT)
-def diagnostics_row(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero, tau, F, M, P):
+def diagnostics_row(R_wb, x_dot, omega_b, w_I, tab, row, body, r, cw, paper, aero, tau, F, M, P):
     """Joint torques, wing loads and joint powers at one state, as dynamics.reduced_dynamics(...,
     with_torques=True): writes tau (3, 3) [N m, body frame] of R, L, A; F, M (2, 3) [N, N m] in the
     wing frames of R, L; P (3,) [W]. The joints' rows of paper eq. EL give f_tau2,i = (J_g xi_dot)_i -
     rhs_i, tau_i = Q_i f_tau2,i, with (J_g xi_dot)_i = J_i Q_i^T domega_b + m_i nu_i x Q_i^T (a_b -
-    mu_i x domega_b) (paper eq. Jg, a_b = R^T x_ddot) and rhs_i as in reduced_accel."""
-    x_ddot, domega = reduced_accel(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero)
+    mu_i x domega_b) (paper eq. Jg, a_b = R^T x_ddot) and rhs_i as in reduced_accel; w_I the wind."""
+    x_ddot, domega = reduced_accel(R_wb, x_dot, omega_b, w_I, tab, row, body, r, cw, paper, aero)
     g = body[GRAV]
     v_b, a_b = mtv(R_wb, x_dot), mtv(R_wb, x_ddot)
+    v_air_b = mtv(R_wb, sub(x_dot, w_I))
     e3_b = (R_wb[6], R_wb[7], R_wb[8])
     for a in range(3):
         Q, w, dw, m_i, J_i, nu_i, mu_i = appendage(tab, row, body, a)
@@ -718,7 +727,7 @@ def diagnostics_row(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero, ta
         _, g_i = f_g_share(Q, m_i, nu_i, mu_i, g, e3_b)
         rhs_i = sub(g_i, add(add(cross(w, p_i), L_i), Jd_i))
         if aero and a < 2:
-            QF, M_i = f_a_share(Q, mu_i, v_b, omega_b, w, 1.0 - 2.0 * a, r, cw, body[RHO], paper)
+            QF, M_i = f_a_share(Q, mu_i, v_air_b, omega_b, w, 1.0 - 2.0 * a, r, cw, body[RHO], paper)
             rhs_i = add(rhs_i, M_i)
             F_i = mtv(Q, QF)
             for q in range(3):
@@ -736,11 +745,13 @@ def diagnostics_row(R_wb, x_dot, omega_b, tab, row, body, r, cw, paper, aero, ta
 
 
 @njit(**JIT)
-def diagnostics_rows(group, tab, k0, n, body, r, cw, paper, aero, out_R, out_xd, out_Om, n_valid,
+def diagnostics_rows(group, tab, wgroup, wind, k0, n, body, r, cw, paper, aero, out_R, out_xd, out_Om, n_valid,
                      tau, F, M, P, Q):
     """Rows k0..k0+n-1 of every trajectory, those before n_valid only (the others keep their NaN):
     tau (B, N, 3, 3), F, M (B, N, 2, 3), P (B, N, 3) as diagnostics_row, and Q (B, N, 3, 3, 3)
-    from the joint table tab (one row per group and step: stage c = 0)."""
+    from the joint table tab (one row per group and step: stage c = 0); wind (W, n, 3) at those rows
+    per wind group wgroup[b] (W = 0: still air)."""
+    windy = wind.shape[0] > 0
     for b in range(group.shape[0]):
         for k in range(n):
             i = k0 + k
@@ -749,8 +760,9 @@ def diagnostics_rows(group, tab, k0, n, body, r, cw, paper, aero, out_R, out_xd,
             row = group[b] * n + k
             Rr = out_R[b, i]
             R_wb = (Rr[0, 0], Rr[0, 1], Rr[0, 2], Rr[1, 0], Rr[1, 1], Rr[1, 2], Rr[2, 0], Rr[2, 1], Rr[2, 2])
-            diagnostics_row(R_wb, vec3(out_xd[b, i], 0), vec3(out_Om[b, i], 0), tab, row, body, r, cw, paper, aero,
-                            tau[b, i], F[b, i], M[b, i], P[b, i])
+            w_I = vec3(wind[wgroup[b], k], 0) if windy else (0.0, 0.0, 0.0)
+            diagnostics_row(R_wb, vec3(out_xd[b, i], 0), vec3(out_Om[b, i], 0), w_I, tab, row, body, r, cw, paper,
+                            aero, tau[b, i], F[b, i], M[b, i], P[b, i])
             for a in range(3):
                 for q in range(9):
                     Q[b, i, a, q // 3, q % 3] = tab[row, 15 * a + q]
@@ -816,17 +828,41 @@ def _inputs(model, kin, delta, t0, h, B: int) -> _Inputs:
                    r, cw, model.aero.variant == "paper", bool(model.aero.enabled))
 
 
-def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
+def _wind_groups(winds, t0: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, list]:
+    """Each trajectory's wind group (B,) and the groups' (Wind, t0 [s], h [s]): trajectories with the same
+    wind, start and step share a wind table. winds None (still air): no group."""
+    wgroup = np.zeros(h.shape[0], dtype=np.int64)
+    if winds is None:
+        return wgroup, []
+    keys: dict = {}
+    for b, key in enumerate(zip(winds, t0.tolist(), h.tolist())):
+        wgroup[b] = keys.setdefault(key, len(keys))
+    return wgroup, list(keys)
+
+
+def wind_table(keys: list, k0: int, n: int, c: np.ndarray) -> np.ndarray:
+    """w_I (W, n s, 3) [m/s] of each wind group at the stage times t0 + (k + c_i) h of steps k0..k0+n-1
+    (as integrator.step evaluates them: (t0 + k h) + c_i h); W = 0 rows for still air."""
+    out = np.empty((len(keys), n * c.size, 3))
+    steps = np.arange(k0, k0 + n, dtype=float)
+    for j, (wind, t0, h) in enumerate(keys):
+        out[j] = wind.velocity(((t0 + steps[:, None] * h) + c[None, :] * h).reshape(-1))
+    return out
+
+
+def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid, winds=None) -> None:
     """Integrate every trajectory whose row 0 is valid over n_steps, writing rows 1.. of ``out``
-    (x, R, x_dot, Omega, each (B, n_steps + 1, ...)) and counting valid rows in ``n_valid``."""
+    (x, R, x_dot, Omega, each (B, n_steps + 1, ...)) and counting valid rows in ``n_valid``. winds:
+    one model.wind.Wind per trajectory, or None (still air)."""
     B = h.shape[0]
     tab_ = model.tableau
     s = tab_.c.size
     (kp, knots, d_t0, d_dt, t0_g, h_g, group, sixth_m, rates, joint_table, body, r, cw, paper,
      aero) = _inputs(model, kin, delta, t0, h, B)
     U = kp.shape[0]
+    wgroup, wkeys = _wind_groups(winds, t0, h)
     A, bw, c = (np.ascontiguousarray(a, dtype=float) for a in (tab_.a, tab_.b, tab_.c))
-    chunk = max(1, min(n_steps, TABLE_ROWS // (U * s)))
+    chunk = max(1, min(n_steps, TABLE_ROWS // (max(U, len(wkeys)) * s)))
     table = np.empty((U * chunk * s, N_JOINT))
     args = (body, r, cw, paper, aero, A, bw, envelope.max_speed, envelope.max_rate, out["x"], out["R"],
             out["x_dot"], out["Omega"], n_valid)
@@ -839,11 +875,11 @@ def rollout(model, kin, h, t0, n_steps, delta, envelope, out, n_valid) -> None:
             break
         joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, done, n, c, table, sixth_m, rates)
         step = rollout_parallel if alive > 1 else rollout_serial
-        step(group, table, done, n, h, *args)
+        step(group, table, wgroup, wind_table(wkeys, done, n, c), done, n, h, *args)
         done += n
 
 
-def diagnostics(model, kin, h, t0, delta, out, n_valid) -> dict[str, np.ndarray]:
+def diagnostics(model, kin, h, t0, delta, out, n_valid, winds=None) -> dict[str, np.ndarray]:
     """Joint torques, powers, wing loads and joint attitudes at the valid rows of a rollout's ``out``
     (x, R, x_dot, Omega, each (B, N, ...); n_valid (B,)): tau (B, N, 3, 3), power (B, N, 3), F, M
     (B, N, 2, 3), Q (B, N, 3, 3, 3), NaN at the rows past n_valid. Called after ``rollout`` on the same
@@ -852,17 +888,19 @@ def diagnostics(model, kin, h, t0, delta, out, n_valid) -> dict[str, np.ndarray]
     (kp, knots, d_t0, d_dt, t0_g, h_g, group, sixth_m, rates, joint_table, body, r, cw, paper,
      aero) = _inputs(model, kin, delta, t0, h, B)
     U = kp.shape[0]
+    wgroup, wkeys = _wind_groups(winds, t0, h)
     c = np.zeros(1)  # the stored rows themselves: one "stage" at c = 0
     res = {"tau": np.full((B, N, 3, 3), np.nan), "F": np.full((B, N, 2, 3), np.nan),
            "M": np.full((B, N, 2, 3), np.nan), "power": np.full((B, N, 3), np.nan),
            "Q": np.full((B, N, 3, 3, 3), np.nan)}
-    chunk = max(1, min(N, TABLE_ROWS // U))
+    chunk = max(1, min(N, TABLE_ROWS // max(U, len(wkeys))))
     table = np.empty((U * chunk, N_JOINT))
     for k0 in range(0, int(n_valid.max(initial=0)), chunk):
         n = min(chunk, N - k0)
         joint_table(kp, knots, d_t0, d_dt, t0_g, h_g, k0, n, c, table, sixth_m, rates)
-        diagnostics_rows(group, table, k0, n, body, r, cw, paper, aero, out["R"], out["x_dot"], out["Omega"],
-                         n_valid, res["tau"], res["F"], res["M"], res["power"], res["Q"])
+        diagnostics_rows(group, table, wgroup, wind_table(wkeys, k0, n, c), k0, n, body, r, cw, paper, aero,
+                         out["R"], out["x_dot"], out["Omega"], n_valid, res["tau"], res["F"], res["M"], res["power"],
+                         res["Q"])
     return res
 
 
@@ -880,9 +918,10 @@ def _load_in_order(kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, g
     key = tuple(typeof(a) for a in (kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, *args))
     if key in _LOADED:
         return
+    no_wind = np.zeros((0, 1, 3))
     for table_kernel, step in ((joint_table_parallel, rollout_parallel), (joint_table_serial, rollout_serial)):
         table_kernel(kp, knots, d_t0, d_dt, t0_g, h_g, 0, 0, c, table, sixth_m, rates)
-        step(group, table, 0, 0, h, *args)
+        step(group, table, group, no_wind, 0, 0, h, *args)
     _LOADED.add(key)
 
 
