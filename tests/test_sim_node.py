@@ -19,7 +19,7 @@ from processes import Proc
 from fwuav_sim.offline import simulate_to_files
 from fwuav_sim import topics
 from fwuav_sim.bag import BagReader, decoded
-from fwuav_sim.scenario import load_scenario, resolve
+from fwuav_sim.scenario import resolve
 
 HELPERS = Path(__file__).resolve().parent / "helpers"
 S = 100  # substeps per period
