@@ -101,6 +101,22 @@ SCENARIO = {
         r"kinematics\.f: must be in \(0, inf\) Hz, got -11\.7", ["out.npz"]),
 }
 
+SCENARIO.update({  # wind (docs/model.md §4.1): in the scenario, on the command line, as a node parameter
+    "wind_not_a_vector": (lambda t: fwuav("simulate", "hover_abdomen", "-o", t / "out.npz", "--wind", "1,2"),
+                          r"--wind: '1,2' is neither VX,VY,VZ \[m/s\] nor a wind file \(shipped: gust_head_0\.5, ",
+                          ["out.npz"]),
+    "wind_negative_gust": (lambda t: fwuav("simulate", scenario(t, "g", lambda d: d.update(wind={"gusts": [
+        {"amplitude_mps": -1, "direction": [1, 0, 0], "onset_s": 0, "duration_s": 1}]})), "-o", t / "out.npz"),
+        r"invalid scenario: wind\.gusts\[0\]\.amplitude_mps: must be a finite number >= 0, got -1\.0$", ["out.npz"]),
+    "wind_unknown_key": (lambda t: fwuav("simulate", scenario(t, "k", lambda d: d.update(wind={"steady": [1, 0, 0]})),
+                                         "-o", t / "out.npz"),
+                         r"wind\.steady: unknown key \(allowed: gusts, steady_mps, turbulence\)", ["out.npz"]),
+    "wind_turbulence_without_length": (
+        lambda t: fwuav("simulate", scenario(t, "tl", lambda d: d.update(wind={"turbulence": {"sigma_mps": [0.1] * 3}})),
+                        "-o", t / "out.npz"), r"wind\.turbulence\.length_m: missing key", ["out.npz"]),
+    "wind_nan_node": (lambda t: node(SIM, "-p", "wind:=0,nan,0"), r"wind: every component must be finite", []),
+})
+
 SCENARIO.update({  # what YAML itself accepts but nobody meant (fwuav_sim.yamlfile)
     "yaml_syntax_error": (lambda t: fwuav("simulate", scenario_text(t, "syn", lambda x: x + "  oops: [1,\n"),
                                           "-o", t / "out.npz"),

@@ -242,7 +242,46 @@ def test_missing_controller_triggers_the_timeout_behaviour(tmp_path, ros_env):
     assert "no controller publishing on /fwuav/command after 1 s: stopping" in sim.output()
 
 
+def test_the_wind_is_flown_published_and_recorded(tmp_path, ros_env):
+    """wind:= a gust file: the simulator flies it (its states = ./fwuav simulate --wind of the same file, to
+    1e-9) and publishes the air's velocity at every substep on fwuav/wind (geometry_msgs/Vector3Stamped, NED),
+    recorded: the gust's own 1 - cos at each stamp. (States to 1e-9 as the other node tests: the period-by-period
+    flight is not the same sum as the whole flight.)"""
+    from fwuav_sim.model.wind import Gust
+
+    gust_file = tmp_path / "gust.yaml"
+    gust_file.write_text(yaml.safe_dump({"steady_mps": [-0.1, 0.0, 0.0], "gusts": [
+        {"amplitude_mps": 0.5, "direction": [-1.0, 0.0, -1.0], "onset_s": 0.02, "duration_s": 0.1}]}))
+    scenario = scenario_file(tmp_path, 2)
+    bag, _ = record_run(tmp_path, ros_env, "windy", {"scenario": str(scenario), "periods": 2, "wind": str(gust_file)})
+    out = tmp_path / "windy.npz"
+    assert simulate_to_files(str(scenario), str(out), None, wind=str(gust_file)) == 0
+    ref = dict(np.load(out))
+    got = body_states_mcap(bag)
+    assert len(got["t"]) == 2 * S + 1
+    assert_same_states(got, ref, 2 * S + 1)
+    still = offline(tmp_path, scenario)
+    assert np.abs(ref["x"][-1] - still["x"][-1]).max() > 1e-4  # the wind moved it
+    wind = [(msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec, msg.header.frame_id,
+             (msg.vector.x, msg.vector.y, msg.vector.z)) for _, msg in decoded(bag, {"/fwuav/wind"})]
+    assert len(wind) == 2 * S + 1 and {f for _, f, _ in wind} == {topics.INERTIAL_FRAME}
+    g = Gust(0.5, (-1.0, 0.0, -1.0), 0.02, 0.1)
+    t = np.array([w[0] for w in wind])
+    want = np.array([-0.1, 0.0, 0.0]) + g.velocity(t)
+    recorded = np.array([w[2] for w in wind])
+    np.testing.assert_allclose(recorded, ref["wind"], rtol=0, atol=1e-12)  # the same times, flown in two ways
+    np.testing.assert_allclose(recorded, want, rtol=0, atol=2e-8)  # stamps are whole ns: slope <= 0.5 pi / 0.1 m/s^2
+    np.testing.assert_allclose(ref["wind"], np.array([-0.1, 0.0, 0.0]) + g.velocity(ref["t"]), rtol=0, atol=1e-15)
+
+
+def test_still_air_publishes_no_wind(open_loop):
+    counts, _, _ = rosbags_read(open_loop["bag"])
+    assert "/fwuav/wind" not in counts
+
+
 @pytest.mark.parametrize("param, value, message", [
+    ("wind", "1,2", "wind: '1,2' is neither VX,VY,VZ [m/s] nor a wind file"),
+    ("wind", "0,nan,0", "wind: every component must be finite"),
     ("periods", -1, "periods: must be an integer in [0, 10000000], got -1"),
     ("on_timeout", "never", "on_timeout: must be one of hold, stop"),
     ("scenario", "no_such_scenario", "no_such_scenario: no such file or shipped scenario"),

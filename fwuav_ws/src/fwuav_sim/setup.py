@@ -13,6 +13,7 @@ setup(
         ("share/" + package_name, ["package.xml"]),
         ("share/" + package_name + "/scenarios", glob("scenarios/*.yaml")),
         ("share/" + package_name + "/scenarios/family", glob("scenarios/family/*.yaml")),
+        ("share/" + package_name + "/scenarios/wind", glob("scenarios/wind/*.yaml")),
         ("share/" + package_name + "/config", glob("config/*.yaml")),  # one params file per node
         ("share/" + package_name + "/launch", glob("launch/*.launch.xml")),  # ros2 launch fwuav_sim ...
     ],

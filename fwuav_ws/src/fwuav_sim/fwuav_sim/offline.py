@@ -11,7 +11,8 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import Trajectory
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.outputs import OutputError, check_new_file, check_outputs
-from fwuav_sim.scenario import Scenario, ScenarioError, load_scenario
+from fwuav_sim.model.wind import wind_at
+from fwuav_sim.scenario import Scenario, ScenarioError, load_scenario, load_wind, with_wind
 
 #: CSV column names of each multi-column quantity.
 COLUMNS = {
@@ -26,6 +27,7 @@ COLUMNS = {
     "euler_R": ["phi_R_rad", "theta_R_rad", "psi_R_rad"],
     "euler_L": ["phi_L_rad", "theta_L_rad", "psi_L_rad"],
     "E": ["E_J"], "theta_A": ["theta_A_rad"],
+    "wind": ["w1_mps", "w2_mps", "w3_mps"],  # the air's velocity at the sample [m/s, NED] (0: still air)
 }
 
 
@@ -40,8 +42,13 @@ def check_size(sc: Scenario) -> None:
 
 
 def run_scenario(sc: Scenario) -> Trajectory:
-    return simulate(sc.model, sc.kinematics, sc.state0, sc.periods, sc.substeps_per_period,
-                    delta=sc.delta, envelope=sc.envelope, diagnostics=True)
+    traj = simulate(sc.model, sc.kinematics, sc.state0, sc.periods, sc.substeps_per_period,
+                    delta=sc.delta, envelope=sc.envelope, diagnostics=True, wind=sc.wind)
+    t = traj.t.reshape(-1)
+    w = wind_at(None if sc.wind is None else (sc.wind,) * t.size, t).reshape(traj.t.shape + (3,))
+    traj.diagnostics["wind"] = np.where((np.arange(t.size).reshape(traj.t.shape) < traj.n_valid[:, None])[..., None],
+                                        w, np.nan)
+    return traj
 
 
 def trajectory_arrays(traj: Trajectory, b: int = 0) -> dict[str, np.ndarray]:
@@ -62,14 +69,21 @@ def write_csv(arrays: dict[str, np.ndarray], directory: Path) -> None:
                    header=",".join(["t_s", *cols]), comments="", fmt="%.17g")
 
 
-def simulate_to_files(scenario: str, output: str, csv: str | None = None, force: bool = False) -> int:
-    """Fly ``scenario`` and write ``output`` (.npz) and, if given, one CSV per quantity into ``csv``.
-    Exit status: 0 done, 1 the flight stopped early (what it had is written), 2 invalid scenario."""
+def simulate_to_files(scenario: str, output: str, csv: str | None = None, force: bool = False,
+                      wind: str | None = None) -> int:
+    """Fly ``scenario`` and write ``output`` (.npz) and, if given, one CSV per quantity into ``csv``;
+    ``wind`` (scenario.load_wind's spec) replaces the scenario's wind. Exit status: 0 done, 1 the flight
+    stopped early (what it had is written), 2 invalid scenario."""
     try:
         sc = load_scenario(scenario)
         check_size(sc)
     except (ScenarioError, ParameterError) as exc:
         print(f"fwuav simulate: invalid scenario: {exc}", file=sys.stderr)
+        return 2
+    try:
+        sc = sc if wind is None else with_wind(sc, load_wind(wind))
+    except (ScenarioError, ParameterError) as exc:
+        print(f"fwuav simulate: --{exc}", file=sys.stderr)
         return 2
     try:  # both outputs checked before any work
         out = check_new_file(output, "-o/--output", force, suffix=".npz")

@@ -11,6 +11,10 @@ Layout (every key is checked; unknown keys are refused)::
                     x_dot: [3], Omega: [3]}
     simulation:   {periods, substeps_per_period: 100, envelope: {max_speed, max_rate}}
     delta:        {n_s: 10, periods: [6 x (n_s+1) knot values per period]}   # optional (§8)
+    wind:         {steady_mps: [3], gusts: [{amplitude_mps, direction: [3], onset_s, duration_s}, ...],
+                   turbulence: {sigma_mps: [3], length_m: [3], speed_mps: 1, heading_rad: 0, seed: 0,
+                                n_modes: 256}}   # optional, every part optional: the air's velocity
+                                                 # (model/wind.py, docs/model.md §4.1); none: still air
     mean_velocity: [3]   # optional, m/s NED: an orbit's displacement per period over T (0: hover;
                          # written by ./fwuav orbit: x(t + T) = x(t) + v T on the orbit, docs/maneuvers.md)
     orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover and ./fwuav orbit, not read
@@ -29,6 +33,7 @@ from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
+from fwuav_sim.model.wind import Gust, Turbulence, Wind
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 #: The reference hover orbit X_d (with abdomen undulation) of each model variant (docs/model.md §8):
@@ -55,6 +60,7 @@ class Scenario:
     text: str
     delta_rates: str = DELTA_RATES[0]  #: whether the joint motion carries dDelta/dt (docs/model.md §3.3)
     mean_velocity: tuple = (0.0, 0.0, 0.0)  #: m/s, NED: an orbit's displacement per period / T (0: hover)
+    wind: Wind | None = None  #: the air's velocity the plant flies in (None: still air)
 
     @property
     def displacement_m(self) -> np.ndarray:
@@ -113,6 +119,77 @@ def _dataclass(cls, value: Any, path: str):
         raise ScenarioError(f"{path}.{exc}") from None
 
 
+def _kind(cls, value: Any, path: str, vectors: set[str]):
+    """A wind kind (Gust, Turbulence) from a mapping: vectors of 3 and numbers; errors carry the key path."""
+    names = {f.name for f in fields(cls)}
+    optional = {f.name for f in fields(cls) if f.default is not MISSING}
+    data = _mapping(value, path, names - optional, optional)
+    kwargs = {k: (tuple(_vector(v, f"{path}.{k}", (3,))) if k in vectors else _number(v, f"{path}.{k}"))
+              for k, v in data.items()}
+    for k in ("seed", "n_modes"):
+        if k in kwargs and kwargs[k] != int(kwargs[k]):
+            raise ScenarioError(f"{path}.{k}: expected an integer, got {data[k]!r}")
+        if k in kwargs:
+            kwargs[k] = int(kwargs[k])
+    try:
+        return cls(**kwargs)
+    except ParameterError as exc:
+        raise ScenarioError(f"{path}.{exc}") from None
+
+
+def parse_wind(value: Any, path: str = "wind") -> Wind:
+    """A Wind from its mapping (the scenario's ``wind:``, a wind file): ScenarioError naming the key."""
+    data = _mapping(value, path, set(), {"steady_mps", "gusts", "turbulence"})
+    steady = tuple(_vector(data.get("steady_mps", [0.0, 0.0, 0.0]), f"{path}.steady_mps", (3,)))
+    gusts = data.get("gusts", [])
+    if not isinstance(gusts, list):
+        raise ScenarioError(f"{path}.gusts: expected a list of gusts, got {_KINDS.get(type(gusts), type(gusts).__name__)}")
+    gusts = tuple(_kind(Gust, g, f"{path}.gusts[{i}]", {"direction"}) for i, g in enumerate(gusts))
+    turbulence = (_kind(Turbulence, data["turbulence"], f"{path}.turbulence", {"sigma_mps", "length_m"})
+                  if "turbulence" in data else None)
+    return Wind(steady, gusts, turbulence)
+
+
+def load_wind(spec: str) -> Wind:
+    """The wind of a command-line or parameter ``spec``: 'VX,VY,VZ' (steady, m/s NED: the air's velocity,
+    e.g. -0.5,0,0 a 0.5 m/s headwind for a vehicle facing north), or a YAML file of a wind mapping (as a
+    scenario's ``wind:``), by path or shipped name (scenarios/wind/NAME.yaml). ScenarioError in one line."""
+    text = spec.strip()
+    parts = text.split(",")
+    if len(parts) == 3:
+        try:
+            values = [float(p) for p in parts]
+        except ValueError:
+            values = None
+        if values is not None:
+            if not all(np.isfinite(values)):
+                raise ScenarioError(f"wind: every component must be finite, got {spec!r}")
+            return Wind(steady_mps=tuple(values))
+    try:
+        path = resolve(text if text.startswith(("wind/", "/", ".")) or text.endswith((".yaml", ".yml"))
+                       else f"wind/{text}")
+    except ScenarioError:
+        raise ScenarioError(f"wind: {spec!r} is neither VX,VY,VZ [m/s] nor a wind file (shipped: "
+                            f"{', '.join(shipped_winds())})") from None
+    try:
+        doc = yamlfile.load(read_text(path), str(path))
+    except yamlfile.YamlFileError as exc:
+        raise ScenarioError(f"wind: {exc}") from None
+    return parse_wind(doc, f"wind[{path.name}]")
+
+
+def shipped_winds() -> list[str]:
+    """The names of the wind files shipped in scenarios/wind/ (without .yaml)."""
+    return sorted(p.stem for p in (SCENARIO_DIR / "wind").glob("*.yaml"))
+
+
+def with_wind(scenario: Scenario, wind: Wind | None) -> Scenario:
+    """The scenario flown in ``wind`` (None or calm: still air)."""
+    from dataclasses import replace
+
+    return replace(scenario, wind=None if wind is None or wind.calm else wind)
+
+
 def _rotation(value: Any, path: str) -> np.ndarray:
     if isinstance(value, dict) and "theta_B" in value:
         _mapping(value, path, {"theta_B"})
@@ -163,7 +240,7 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
     except yamlfile.YamlFileError as exc:
         raise ScenarioError(str(exc)) from None
     doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"},
-                   {"model", "delta", "orbit", "mean_velocity"})
+                   {"model", "delta", "orbit", "mean_velocity", "wind"})
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
 
@@ -205,7 +282,9 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
     envelope = _dataclass(Envelope, sim.get("envelope", {}), "simulation.envelope")
     delta = _delta(doc["delta"], "delta", 1.0 / kin.f, delta_rates) if "delta" in doc else None
     mean_velocity = tuple(float(v) for v in _vector(doc.get("mean_velocity", [0.0, 0.0, 0.0]), "mean_velocity", (3,)))
-    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates, mean_velocity)
+    wind = parse_wind(doc["wind"]) if "wind" in doc else None
+    return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates, mean_velocity,
+                    None if wind is None or wind.calm else wind)
 
 
 def with_variant(scenario: Scenario, variant: str) -> Scenario:

@@ -260,7 +260,7 @@ class Session:
         flown costs what every other does."""
         sc = self.scenario
         simulate(sc.model, sc.kinematics, sc.state0, 1.0 / self.settings.substeps_per_period,
-                 self.settings.substeps_per_period, envelope=sc.envelope, diagnostics=True)
+                 self.settings.substeps_per_period, envelope=sc.envelope, diagnostics=True, wind=sc.wind)
 
     @property
     def period_start_s(self) -> float:
@@ -280,7 +280,8 @@ class Session:
         if knots is not None:
             delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=self.T_s / (knots.shape[1] - 1),
                                   sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
-        traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True)
+        traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True,
+                        wind=sc.wind)
         rows = traj.rows_of(0)
         out = PeriodSamples(self.period_index, traj.t[0], rows, {k: v[0] for k, v in traj.diagnostics.items()},
                             int(traj.n_valid[0]), traj.status[0])

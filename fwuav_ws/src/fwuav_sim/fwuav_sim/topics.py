@@ -4,7 +4,7 @@ The ROS adapters (``ros/messages.py``) turn these into message classes and ``QoS
 no-ROS readers of a bag (figures, demo summary, benchmarks, Foxglove layout) use the names from here.
 
 QoS (see docs/nodes.md, "Topics and QoS"):
-- state streams (body state, boundary state, odometry, wing state, diagnostics, tracking error, /clock):
+- state streams (body state, boundary state, odometry, wing state, diagnostics, tracking error, wind, /clock):
   reliable, volatile, keep-last 1000 (ten periods of substeps), so a recorder that falls briefly behind
   loses nothing. The boundary state is the body state at each period boundary only (substep 0), what a
   controller needs: one message per period instead of every substep (docs/nodes.md);
@@ -45,6 +45,7 @@ TOPICS: dict[str, Topic] = {
     "path": Topic("fwuav/path", "nav_msgs/msg/Path"),  # a path's reference track (the controller node's plan)
     "tf": Topic("/tf", "tf2_msgs/msg/TFMessage"),  # every vehicle's moving frames (Frames)
     "tf_static": Topic("/tf_static", "tf2_msgs/msg/TFMessage"),  # and its fixed ones
+    "wind": Topic("fwuav/wind", "geometry_msgs/msg/Vector3Stamped"),  # the air's velocity [m/s, NED], in wind only
 }
 #: The controller node's service for a new path (fwuav_msgs/srv/SetPath, docs/maneuvers.md).
 SET_PATH_SERVICE = "fwuav/set_path"
@@ -107,7 +108,7 @@ QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
 #: The simulator's streams of one message per substep (the boundary state: per period), each stamped with
 #: its substep's simulation time (header.stamp, the /clock published just before it): the recorder logs
 #: them at that time at the latest (record_node, "log time").
-SUBSTEP_STREAMS = ("body_state", "boundary_state", "odometry", "wing_state", "diagnostics", "tracking_error")
+SUBSTEP_STREAMS = ("body_state", "boundary_state", "odometry", "wing_state", "diagnostics", "tracking_error", "wind")
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]
 

@@ -10,7 +10,7 @@ import numpy as np
 from builtin_interfaces.msg import Time
 from fwuav_msgs.msg import (BodyState, ControllerStatus, Diagnostics, SimulatorInfo, TrackingError,
                             WingKinematicsCommand, WingState)
-from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Vector3
+from geometry_msgs.msg import Point, PoseStamped, TransformStamped, Vector3, Vector3Stamped
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as NavPath
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -30,7 +30,7 @@ from fwuav_sim.tracking import tracking_error
 _CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
             "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath,
-            "tf": TFMessage, "tf_static": TFMessage}
+            "tf": TFMessage, "tf_static": TFMessage, "wind": Vector3Stamped}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -118,12 +118,14 @@ class SampleMessages:
 
     def __init__(self, samples, substeps_per_period: int, X_ref: np.ndarray | None = None,
                  displacement_m: np.ndarray | None = None, origin_m: np.ndarray | None = None,
-                 frames: topics.Frames = topics.frames(), mu_m: np.ndarray | None = None) -> None:
+                 frames: topics.Frames = topics.frames(), mu_m: np.ndarray | None = None,
+                 wind_mps: np.ndarray | None = None) -> None:
         """X_ref (S, 18): the reference's rows, if any; displacement_m (3,): how far it moves in a period
         (v T of an orbit of mean velocity v; None: hover); origin_m (3,): where its period starts (a path's;
         None: period_index x displacement_m). Row S, the next boundary, is measured against the reference's
         end (origin + displacement). frames: the vehicle's TF frames; mu_m (3, 3): the joints mu_R, mu_L,
-        mu_A in the body frame [m] (the appendages' frame origins; needed for tf_joints)."""
+        mu_A in the body frame [m] (the appendages' frame origins; needed for tf_joints); wind_mps (n, 3): the
+        air's velocity at each row [m/s, NED] (the wind topic; None: still air, no wind messages)."""
         self.s, self.S = samples, substeps_per_period
         st, d = samples.state, samples.diagnostics
         t = np.asarray(samples.t, dtype=float)
@@ -161,6 +163,11 @@ class SampleMessages:
         _vec(odom, "twist.twist.linear", np.einsum("nji,nj->ni", st.R, st.x_dot))  # R^T x_dot
         _vec(odom, "twist.twist.angular", st.Omega)
         self.rows["odometry"] = cdr.messages(odom)
+
+        if wind_mps is not None:
+            wind = table("wind")
+            _vec(wind, "vector", np.asarray(wind_mps, dtype=float))
+            self.rows["wind"] = cdr.messages(wind)
 
         body_edge = ((frames.ned, frames.body),)
         tf = table("tf", edges=body_edge)

@@ -23,7 +23,8 @@ from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.scenario import ScenarioError, load_scenario, reference_of, with_variant
+from fwuav_sim.model.wind import wind_at
+from fwuav_sim.scenario import ScenarioError, load_scenario, load_wind, reference_of, with_variant, with_wind
 from fwuav_sim.tracking import reference_rows
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
                                command_slot, contract, settings_from, startup_line)
@@ -33,6 +34,8 @@ PARAMS = [
     Param("reference", "", "the reference hover orbit X_d named on /fwuav/simulator_info; empty: the shipped orbit "
           "whose variant and kinematics the scenario flies, if any"),
     Param("variant", "", "aerodynamic model variant (paper | consistent); empty: the scenario's"),
+    Param("wind", "", "the air's velocity: VX,VY,VZ [m/s, NED] or a wind file (path or shipped name, e.g. "
+          "wind/gust_head_0.5); empty: the scenario's wind (none: still air); docs/model.md §4.1"),
     Param("substeps_per_period", 100, "integrator steps per flapping period", RANGES["substeps_per_period"]),
     Param("periods", 0, "flapping periods to fly; 0 = until stopped", RANGES["periods"]),
     Param("lockstep", True, "wait at each period boundary for that period's command"),
@@ -71,7 +74,7 @@ class Track(NamedTuple):
 
 #: The longest wait at a period's start for a command already on its way [s] (free-running).
 COMMAND_INTAKE_S = 0.002
-NODE_KEYS = ("scenario", "reference", "variant", "delta_rates", "wait_for_subscribers", "startup_timeout_s",
+NODE_KEYS = ("scenario", "reference", "variant", "wind", "delta_rates", "wait_for_subscribers", "startup_timeout_s",
              "frame_prefix", "publish_clock")  # resolved here
 
 
@@ -87,6 +90,8 @@ class SimNode(Node):
             raise ScenarioError(f"scenario: {exc}") from None
         if values["variant"]:
             scenario = with_variant(scenario, values["variant"])
+        if values["wind"]:
+            scenario = with_wind(scenario, load_wind(values["wind"]))  # its errors start with "wind: "
         self.settings = replace(self.settings, delta_rates=values["delta_rates"] or scenario.delta_rates)
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
@@ -98,7 +103,7 @@ class SimNode(Node):
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()
                     if name not in ("command", "controller_status", "path")  # the controller's
-                    and (name != "clock" or values["publish_clock"])}
+                    and (name != "clock" or values["publish_clock"]) and (name != "wind" or scenario.wind)}
         topic, msg_type = ros_io.TOPICS["command"]
         self.command_topic = self.resolve_topic_name(topic)
         self.create_subscription(msg_type, topic, self._on_command, ros_io.QOS["command"])
@@ -165,8 +170,10 @@ class SimNode(Node):
         return self.orbits[msg.reference]._replace(origin_m=np.array([o.x, o.y, o.z]))
 
     def _messages(self, samples, track: Track) -> ros_io.SampleMessages:
+        wind = self.session.scenario.wind
+        t = np.asarray(samples.t, dtype=float)
         return ros_io.SampleMessages(samples, self.settings.substeps_per_period, *track[1:], frames=self.frames,
-                                     mu_m=self.mu_m)
+                                     mu_m=self.mu_m, wind_mps=None if wind is None else wind_at((wind,) * t.size, t))
 
     def _command_publishers(self) -> int:
         return self.count_publishers(self.command_topic)
@@ -231,6 +238,8 @@ class SimNode(Node):
             pub["tf"].publish(rows["tf_body"][row])
         if "tracking_error" in rows:
             pub["tracking_error"].publish(rows["tracking_error"][row])
+        if "wind" in rows:
+            pub["wind"].publish(rows["wind"][row])
 
     def publish_joints(self, msgs: ros_io.SampleMessages, row: int, with_body: bool = True) -> None:
         """The wings' and abdomen's messages of a row, with the body's transform in the same /tf message

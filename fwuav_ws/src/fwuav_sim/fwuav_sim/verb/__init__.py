@@ -78,6 +78,14 @@ def add_force(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--force", action="store_true", help="replace outputs that exist already (refused otherwise)")
 
 
+def add_wind(parser: argparse.ArgumentParser) -> None:
+    """``--wind SPEC``: the air the vehicle flies in (scenario.load_wind; docs/model.md §4.1)."""
+    parser.add_argument("--wind", metavar="SPEC", default=None,
+                        help="the air's velocity: VX,VY,VZ [m/s, NED; -0.5,0,0 is a 0.5 m/s headwind], or a wind "
+                             "file (path, or shipped: wind/gust_head_0.5, wind/turbulence_light, ...); replaces the "
+                             "scenario's wind:")
+
+
 def add_ros_arguments(parser: argparse.ArgumentParser) -> None:
     """``--params-file`` and ``--ros-args ...`` of every verb that runs a node."""
     parser.add_argument("--params-file", help="ROS parameter YAML file for the node")
