@@ -99,21 +99,14 @@ class Parser(argparse.ArgumentParser):
     "fwuav demo: error: unrecognized arguments: --peroids 3 (did you mean --periods?); ./fwuav demo --help
     lists the options". Subcommand parsers are of this class too (argparse makes them of their parent's)."""
 
-    #: Options whose value may be a vector starting with a minus sign (``--wind -0.5,0,0``): argparse
-    #: takes "-0.5,0,0" for an option (it knows negative numbers, not comma-separated ones).
-    VECTOR_OPTIONS = ("--wind",)
+    #: A value that is a vector starting with a minus sign (``--wind -0.5,0,0``, ``--velocity -0.1,0,0``) is a
+    #: value, as a negative number is: argparse takes "-0.5,0,0" for an unknown option otherwise. (Its
+    #: negative-number pattern is an attribute of the parser, read where it tells options from values.)
+    NEGATIVE_VALUE = re.compile(r"^-\d+$|^-\d*\.\d+$|^-[0-9.]+(?:[eE][-+]?\d+)?(?:,[-+]?[0-9.]+(?:[eE][-+]?\d+)?)+$")
 
-    def parse_known_args(self, args=None, namespace=None):
-        args = list(sys.argv[1:] if args is None else args)
-        joined, i = [], 0
-        while i < len(args):
-            if args[i] in self.VECTOR_OPTIONS and i + 1 < len(args) and re.fullmatch(r"-[0-9.][-+0-9.eE,]*", args[i + 1]):
-                joined.append(f"{args[i]}={args[i + 1]}")
-                i += 2
-            else:
-                joined.append(args[i])
-                i += 1
-        return super().parse_known_args(joined, namespace)
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = self.NEGATIVE_VALUE
 
     def error(self, message: str):
         self.exit(2, f"{self.prog}: error: {message}{self.suggestion(message)}; ./{self.prog} --help lists the "

@@ -15,7 +15,8 @@ JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globa
   J(Delta = 0), one point per period (``/fwuav/controller_status``);
 - Plot: the six Delta of the current period against knot time (``/fwuav/command``; Delta is
   piecewise linear between the knots, so the plotted polyline is Delta(t) for that period);
-- RawMessages: the last ``/fwuav/controller_status`` (solve time, iterations, outcome).
+- RawMessages: the last ``/fwuav/controller_status`` (solve time, iterations, outcome);
+- Plot, in a bag flown in wind: the air's velocity w [m/s] in ``fwuav_ned`` (``/fwuav/wind``).
 
 A bag recorded without the MPC node has no tracking error: those two plots stay empty there.
 """
@@ -42,9 +43,9 @@ def _plot(title: str, series: list[dict], y_label: str, **extra) -> dict:
             "xAxisVal": "timestamp", "yAxisLabel": y_label, "sidebarDimension": 240, **extra}
 
 
-def layout(knots: int = DEFAULT_KNOTS, path: bool = False) -> dict:
+def layout(knots: int = DEFAULT_KNOTS, path: bool = False, wind: bool = False) -> dict:
     """The layout document; ``knots`` = N_s + 1 values per Delta parameter in a command; ``path``: the 3D
-    panel draws /fwuav/path too."""
+    panel draws /fwuav/path too; ``wind``: a plot of /fwuav/wind beside the position error."""
     three_d = {
         "foxglovePanelTitle": "butterfly in the world frame (ENU, +z up; TF from the simulator)",
         "followTf": WORLD_FRAME, "followMode": "follow-position",
@@ -81,9 +82,16 @@ def layout(knots: int = DEFAULT_KNOTS, path: bool = False) -> dict:
               "expansion": "all"}
     ids = {"3D!fwuav": three_d, "Plot!position": position, "Plot!attitude": attitude, "Plot!delta": delta,
            "Plot!cost": cost, "RawMessages!status": status}
+    errors = {"direction": "row", "first": "Plot!position", "second": "Plot!attitude"}
+    if wind:
+        ids["Plot!wind"] = _plot("wind: the air's velocity in fwuav_ned [m/s]", [
+            _series(f"{topic('wind')}.vector.{a}", f"w {a} ({d})", c)
+            for a, d, c in zip("xyz", ("north", "east", "down"), COLOURS)], "w [m/s]")
+        errors = {"direction": "row", "first": "Plot!position",
+                  "second": {"direction": "row", "first": "Plot!wind", "second": "Plot!attitude"}}
     tree = {"direction": "row", "splitPercentage": 40, "first": "3D!fwuav",
             "second": {"direction": "column", "splitPercentage": 50,
-                       "first": {"direction": "row", "first": "Plot!position", "second": "Plot!attitude"},
+                       "first": errors,
                        "second": {"direction": "row", "first": "Plot!delta",
                                   "second": {"direction": "column", "first": "Plot!cost",
                                              "second": "RawMessages!status"}}}}
@@ -107,9 +115,16 @@ def has_path(bag: str | Path) -> bool:
     return any(True for _ in decoded(bag, {topic("path")}))
 
 
+def has_wind(bag: str | Path) -> bool:
+    """Whether a bag was flown in wind (holds /fwuav/wind)."""
+    from fwuav_sim.bag import BagReader
+
+    return any(True for _ in BagReader(bag).messages({topic("wind")}))
+
+
 def write_layout(bag: str | Path, path: str | Path) -> Path:
-    """Write the layout for a bag (its command size sets the Delta slices; a path's track if it has one)
-    to ``path``."""
+    """Write the layout for a bag (its command size sets the Delta slices; a path's track if it has one; the
+    wind if it was flown in wind) to ``path``."""
     path = Path(path)
-    path.write_text(json.dumps(layout(knots_in_bag(bag), has_path(bag)), indent=1) + "\n")
+    path.write_text(json.dumps(layout(knots_in_bag(bag), has_path(bag), has_wind(bag)), indent=1) + "\n")
     return path

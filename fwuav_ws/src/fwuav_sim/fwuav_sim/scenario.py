@@ -33,7 +33,7 @@ from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
-from fwuav_sim.model.wind import Gust, Turbulence, Wind
+from fwuav_sim.model.wind import Gust, Turbulence, Wind, as_mapping
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
 #: The reference hover orbit X_d (with abdomen undulation) of each model variant (docs/model.md §8):
@@ -188,6 +188,51 @@ def with_wind(scenario: Scenario, wind: Wind | None) -> Scenario:
     from dataclasses import replace
 
     return replace(scenario, wind=None if wind is None or wind.calm else wind)
+
+
+def orbit_in_wind(orbit: Scenario, wind_mps) -> Scenario:
+    """The same flight through the air in a steady wind w [m/s, NED] (Galilean invariance, docs/model.md
+    §4.1): the start's velocity and the mean velocity plus w, flown in w. The orbit of air speed v seen in the
+    wind -v holds its place: hovering in a headwind of 0.5 m/s is the 0.5 m/s forward orbit in -0.5 m/s."""
+    from dataclasses import replace
+
+    w = np.asarray(_vector(list(wind_mps), "wind_mps", (3,)))
+    if not np.any(w):
+        return orbit
+    steady = w + (np.asarray(orbit.wind.steady_mps) if orbit.wind else 0.0)
+    wind = Wind(tuple(steady), orbit.wind.gusts, orbit.wind.turbulence) if orbit.wind else Wind(tuple(steady))
+    return replace(orbit, state0=orbit.state0._replace(x_dot=orbit.state0.x_dot + w[None]),
+                   mean_velocity=tuple(float(c) for c in np.asarray(orbit.mean_velocity) + w), wind=wind)
+
+
+def held_orbit_document(orbit: Scenario, name: str, wind_mps) -> str:
+    """A scenario file of ``orbit`` (named ``name``) held in the steady wind ``wind_mps`` [m/s, NED]: the same
+    flight through the air, seen from the ground (orbit_in_wind), with that wind in its ``wind:`` (what a
+    controller that names it as its reference is told, and predicts in)."""
+    import yaml
+
+    held = orbit_in_wind(orbit, wind_mps)
+    doc = yamlfile.load(orbit.text, name)
+    doc["initial_state"]["x_dot"] = [float(c) for c in held.state0.x_dot[0]]
+    doc["mean_velocity"] = list(held.mean_velocity)
+    doc["wind"] = as_mapping(held.wind) if held.wind else {}
+    if isinstance(doc.get("orbit"), dict):
+        doc["orbit"]["held_in_wind"] = {"orbit": name, "wind_mps": [float(c) for c in wind_mps]}
+    return (f"# {name} held in the steady wind {[float(c) for c in wind_mps]} m/s (NED): the same flight through the "
+            f"air, seen from the ground (docs/wind.md)\n" + yaml.safe_dump(doc, sort_keys=False))
+
+
+def plant_document(initial: Scenario, kinematics_of: Scenario, wind: Wind | None) -> str:
+    """A scenario file that starts from ``initial``'s state and settings, flaps with ``kinematics_of``'s
+    hover kinematics and flies in ``wind`` (None: still air): the plant of a demo in wind."""
+    import yaml
+
+    doc = yamlfile.load(initial.text, "initial")
+    doc["kinematics"] = yamlfile.load(kinematics_of.text, "kinematics")["kinematics"]
+    doc.pop("wind", None)
+    if wind is not None and not wind.calm:
+        doc["wind"] = as_mapping(wind)
+    return yaml.safe_dump(doc, sort_keys=False)
 
 
 def _rotation(value: Any, path: str) -> np.ndarray:

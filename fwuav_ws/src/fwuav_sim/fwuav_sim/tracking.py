@@ -21,8 +21,9 @@ W_X = np.r_[np.full(3, 15.0), np.full(9, 1.5), np.full(3, 5.0), np.ones(3)]
 
 
 def reference_rows(orbit: Scenario, substeps_per_period: int) -> np.ndarray:
-    """The hover orbit as 18-vectors at every substep of one period, (S, 18); row k = t mod T."""
-    tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, substeps_per_period)
+    """The hover orbit as 18-vectors at every substep of one period, (S, 18); row k = t mod T (in the
+    orbit's wind, if it has one: scenario.orbit_in_wind)."""
+    tr = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, substeps_per_period, wind=orbit.wind)
     return tr.rows_of(0).to_vector()[:substeps_per_period]
 
 

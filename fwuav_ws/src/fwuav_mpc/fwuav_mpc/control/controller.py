@@ -53,6 +53,8 @@ class ControlSetup:
     delta_bound_rad: the largest |Delta| the simulator accepts [rad].
     delta_rates: whether the plant's joint motion carries dDelta/dt, ``with`` or ``without`` (the
     authors' kinematics, docs/model.md §3.3); "": the reference's own (``rates``).
+    The reference's own ``wind:`` is the wind the controller is told: its predictions fly in it (an
+    orbit held in a steady wind: scenario.held_orbit_document; docs/wind.md).
     """
 
     reference: str = REFERENCE["paper"]
@@ -156,7 +158,7 @@ class ControlSetup:
         delta = self.schedule(np.asarray(knots, dtype=float)[None], t0_s)
         orbit = self.orbit if reference is None else setup_for(self, reference.orbit).orbit
         traj = simulate(orbit.model, orbit.kinematics, state, 1, self.substeps_per_period, delta=delta,
-                        t0_s=t0_s, envelope=orbit.envelope)
+                        t0_s=t0_s, envelope=orbit.envelope, wind=orbit.wind)
         if traj.status[0] is not None:
             raise ParameterError(f"prediction of the next boundary: {traj.status[0]}")
         return traj.state_at(self.substeps_per_period)

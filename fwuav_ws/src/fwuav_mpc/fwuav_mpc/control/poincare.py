@@ -57,7 +57,7 @@ def next_boundary(setup: ControlSetup, state: BodyState, t0_s: float, u: np.ndar
     knots = np.stack([setup.knots_from_interior(ui) for ui in u])
     kin = FlappingKinematics.stack([orbit.kinematics] * B) if B > 1 else orbit.kinematics
     traj = simulate(orbit.model, kin, state, 1, setup.substeps_per_period, delta=setup.schedule(knots, t0_s),
-                    t0_s=t0_s, envelope=orbit.envelope)
+                    t0_s=t0_s, envelope=orbit.envelope, wind=orbit.wind)
     return tangent_error(setup, traj.state_at(setup.substeps_per_period), periods_ahead=1)
 
 

@@ -30,6 +30,7 @@ from fwuav_sim.model.kinematics import DELTA_RATES, N_DELTA, DeltaSchedule, Flap
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel
 from fwuav_sim.model.simulate import simulate
+from fwuav_sim.model.wind import Wind
 from fwuav_sim.scenario import Scenario
 from fwuav_sim.tracking import W_X
 
@@ -93,6 +94,7 @@ class MpcProblem:
     weighting: str = WEIGHTINGS[0]
     delta_rates: str = DELTA_RATES[0]
     displacement_m: tuple = (0.0, 0.0, 0.0)  #: the reference's displacement per period, v T [m] (0: hover)
+    wind: Wind | None = None  #: the wind the predictions fly in (the reference orbit's; None: still air)
 
     def __post_init__(self) -> None:
         check_weighting(self.weighting)
@@ -178,8 +180,9 @@ def problem_from(orbit: Scenario, **kw) -> MpcProblem:
     its delta_rates unless given)."""
     n_s = kw.get("n_s", 10)
     S = kw.get("substeps_per_period", orbit.substeps_per_period)
-    traj = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S)
+    traj = simulate(orbit.model, orbit.kinematics, orbit.state0, 1, S, wind=orbit.wind)
     X = traj.rows_of(0).to_vector()
+    kw.setdefault("wind", orbit.wind)
     kw.setdefault("substeps_per_period", S)
     kw.setdefault("delta_rates", orbit.delta_rates)
     kw.setdefault("displacement_m", tuple(orbit.displacement_m))
@@ -217,7 +220,7 @@ def knot_states(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarr
     s0 = BodyState(*(np.repeat(a, B, axis=0) for a in state0))
     delta = problem.delta_schedule(knots_of(problem, z), t0_s)
     traj = simulate(problem.model, kin, s0, problem.horizon_periods, problem.substeps_per_period, delta=delta,
-                    t0_s=t0_s, envelope=problem.envelope)
+                    t0_s=t0_s, envelope=problem.envelope, wind=problem.wind)
     step = problem.substeps_per_period // problem.n_s
     rows = np.arange(1, problem.n_knots + 1) * step
     X = traj.states_at(rows).to_vector()

@@ -170,7 +170,8 @@ def jacobian(problem: MpcProblem, state0: BodyState, t0_s: float, z: np.ndarray,
         s0 = BodyState(*(np.repeat(a, B, axis=0) for a in start))
         kin = FlappingKinematics.stack([problem.kinematics] * B)
         traj = simulate(problem.model, kin, s0, (Np - s) / n, problem.substeps_per_period,
-                        delta=problem.delta_schedule(knots, t0_s), t0_s=t0_s + s * dt, envelope=problem.envelope)
+                        delta=problem.delta_schedule(knots, t0_s), t0_s=t0_s + s * dt, envelope=problem.envelope,
+                        wind=problem.wind)
         rows = np.arange(1, Np - s + 1) * steps_per_knot
         Xp = traj.states_at(rows).to_vector().reshape(B, Np - s, 18)
         Jx[s:, :, cols] = np.moveaxis((Xp - X[None, s:]) / h[:, None, None], 0, -1)

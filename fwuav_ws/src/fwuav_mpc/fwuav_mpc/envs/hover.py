@@ -68,7 +68,7 @@ def fly_batch(setup: ControlSetup, states: BodyState, periods: np.ndarray, actio
     kin = setup.orbit.kinematics
     kin = FlappingKinematics.stack([kin] * B) if B > 1 else kin
     traj = simulate(setup.orbit.model, kin, states, 1, setup.substeps_per_period, delta=delta, t0_s=t0,
-                    envelope=setup.orbit.envelope)
+                    envelope=setup.orbit.envelope, wind=setup.orbit.wind)
     left = np.array([s is not None for s in traj.status])
     return traj.state_at(setup.substeps_per_period), left
 

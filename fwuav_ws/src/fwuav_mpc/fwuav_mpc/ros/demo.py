@@ -30,7 +30,8 @@ from fwuav_sim.outputs import OutputError, check_dir, finite
 from fwuav_sim.path import Plan, PathError, floor_failures, load_path, path_report, plan_path
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
-from fwuav_sim.scenario import REFERENCE, ScenarioError, load_scenario, resolve
+from fwuav_sim.model.wind import Wind, as_mapping
+from fwuav_sim.scenario import REFERENCE, ScenarioError, held_orbit_document, load_scenario, load_wind, resolve
 from fwuav_sim.topics import topic
 
 from fwuav_mpc.control.controller import ControllerError, ControlSetup
@@ -54,18 +55,24 @@ def _domain() -> int | None:
 
 
 def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with", reference: str | None = None,
-                  on_orbit: bool = False) -> Path:
+                  on_orbit: bool = False, wind: Wind | None = None) -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
     the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3); with
     another ``reference`` than the variant's hover orbit (a forward orbit, say), its initial state moved
     by the paper's perturbation (the tangent offset of the paper's initial state from the hover orbit:
     the same weighted error); ``on_orbit``: from the orbit's own initial state (a path starts hovering on
-    it); written next to the results."""
+    it); ``wind``: flown in it from the paper's initial state itself (the reference is then the orbit held in
+    its steady part, held_wind); written next to the results."""
     name = reference or REFERENCE[variant]
     doc = yaml.safe_load(resolve(name).read_text())
-    doc.pop("orbit", None)
+    for key in ("orbit", "wind", "mean_velocity"):
+        doc.pop(key, None)
     doc.setdefault("model", {})["delta_rates"] = delta_rates
-    if on_orbit:
+    if wind is not None:
+        doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
+        doc["wind"] = as_mapping(wind)
+        what = f"{INITIAL} initial state in the wind {doc['wind']}"
+    elif on_orbit:
         what = f"the {name} orbit's own initial state"
     elif name == REFERENCE[variant]:
         doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
@@ -198,7 +205,7 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
         delta = DeltaSchedule(knots[None], t0_s=p * T, dt_s=T / (knots.shape[1] - 1), sixth=sixth,
                               rates=sc.delta_rates)
         kin = sc.kinematics if plan is None else orbit_named(plan.at(p).orbit).kinematics
-        tr = simulate(sc.model, kin, s0, 1, S, delta=delta, t0_s=p * T)
+        tr = simulate(sc.model, kin, s0, 1, S, delta=delta, t0_s=p * T, wind=sc.wind)
         end = tr.state_at(S).to_vector()[0]
         if np.abs(end - X[(p + 1) * S]).max() > 1e-9 * (1.0 + np.abs(end).max()):
             late.append(p)
@@ -292,7 +299,7 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     sc = load_scenario(str(scenario))
     S = sc.substeps_per_period
     T = float(sc.kinematics.T)
-    free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope)
+    free = simulate(sc.model, sc.kinematics, sc.state0, periods, S, envelope=sc.envelope, wind=sc.wind)
     n_free = int(free.n_valid[0])
     free_rows = {k: getattr(free, k)[0, :n_free] for k in ("t", "x", "R", "x_dot", "Omega")}
     orbit = load_scenario(reference or REFERENCE[variant])
@@ -300,8 +307,10 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     Xc = BodyState(ctrl["x"], ctrl["R"], ctrl["x_dot"], ctrl["Omega"]).to_vector()
     Xu = BodyState(free_rows["x"], free_rows["R"], free_rows["x_dot"], free_rows["Omega"]).to_vector()
     origin = lambda n: (np.arange(n) // S)[:, None] * orbit.displacement_m[None]  # noqa: E731 (p v T)
+    pos_c = np.full(len(Xc), np.nan)
     if plan is None:
-        err_c = tracking_error(Xc, np.arange(len(Xc)), X_ref, origin(len(Xc))).weighted  # the simulator's TrackingError
+        track_c = tracking_error(Xc, np.arange(len(Xc)), X_ref, origin(len(Xc)))  # the simulator's TrackingError
+        err_c, pos_c = track_c.weighted, np.linalg.norm(track_c.position_m, axis=-1)
         err_u = tracking_error(Xu, np.arange(len(Xu)), X_ref, origin(len(Xu))).weighted
     else:
         err_c, err_u = path_errors(Xc, S, plan), path_errors(Xu, S, plan)
@@ -310,7 +319,8 @@ def analyse(out: Path, scenario: Path, periods: int, variant: str, formulation: 
     for p in range(periods + 1):
         b = {"period": p, "t_s": p * T,
              "error_controlled": finite(err_c[p * S]) if p * S < len(err_c) else None,
-             "error_uncontrolled": finite(err_u[p * S]) if p * S < len(err_u) else None}
+             "error_uncontrolled": finite(err_u[p * S]) if p * S < len(err_u) else None,
+             "position_error_m": finite(pos_c[p * S]) if p * S < len(pos_c) else None}
         if b["error_controlled"] is None:
             b["error_controlled_reason"] = "not recorded (the controlled flight did not reach this boundary)"
         if b["error_uncontrolled"] is None:
@@ -360,8 +370,35 @@ def plan_of(path_file: str, variant: str) -> tuple:
     return spec, plan_path(spec, family.hover, family.T_s, family.orbit_for)
 
 
+HELD_ORBIT = "held_orbit.yaml"  #: the orbit held in the demo's steady wind (--wind), in its folder
+
+
+def held_wind(wind: Wind, variant: str) -> tuple[str, tuple, str] | None:
+    """The orbit a controller holds its place on in ``wind``: the family orbit (docs/maneuvers.md) whose
+    velocity through the air is minus the wind's steady part in the x-z plane (a headwind of 0.5 m/s: the
+    0.5 m/s forward orbit), found or computed (the orbit cache), and held in that steady wind. The lateral
+    part is not held (the vehicle is symmetric: no orbit of this model flies sideways) and gusts and turbulence
+    are not told. Returns (orbit name, the held wind (3,) [m/s], its held_orbit_document) or None when the
+    wind has no steady part in the plane (the reference is then the hover orbit, still air). PathError if
+    no orbit is found."""
+    from fwuav_sim.studies.family import Family
+
+    w = np.asarray(wind.steady_mps, dtype=float) * np.array([1.0, 0.0, 1.0])
+    if not np.any(w):
+        return None
+    family = Family(variant, compute=True, report=lambda line: print(f"fwuav demo: {line}", flush=True))
+    name = family.orbit_for(tuple(-w))
+    held = tuple(float(c) for c in w)
+    return name, held, held_orbit_document(load_scenario(name), name, held)
+
+
 def main(args) -> int:
     path_file = getattr(args, "path", None)
+    wind_spec = getattr(args, "wind", None)
+    if wind_spec is not None and (path_file or getattr(args, "reference", None)):
+        print(f"fwuav demo: --wind: the demo in wind holds the paper's position on the orbit it picks for the wind "
+              f"(without {'--path' if path_file else '--reference'})", file=sys.stderr)
+        return 2
     if path_file and (getattr(args, "reference", None) or args.periods is not None):
         print(f"fwuav demo: --path: a path starts on the hover orbit and takes the periods its segments need "
               f"(without {'--reference' if getattr(args, 'reference', None) else '--periods'})", file=sys.stderr)
@@ -383,8 +420,18 @@ def main(args) -> int:
         return 2
     policy = str(Path(policy).expanduser().resolve()) if policy else None
     reference = getattr(args, "reference", None)
+    wind, held = None, None
     try:  # a new or empty folder; a non-empty one is refused before any work (docs/commands.md, outputs), as a
         check_demo_folder(out, bool(getattr(args, "force", False)))  # controller that fails its first period
+        if wind_spec is not None:
+            try:
+                wind = load_wind(wind_spec)
+                held = held_wind(wind, args.variant)
+            except (ScenarioError, PathError) as exc:
+                print(f"fwuav demo: --{exc}" if str(exc).startswith("wind") else f"fwuav demo: --wind: {exc}",
+                      file=sys.stderr)
+                return 2
+            reference = held[0] if held else None
         reference = check_reference(reference, args.variant)
         controller = check_controller(spec, args.variant, formulation,
                                       getattr(args, "delta_rates", None) or "", policy, reference)
@@ -406,9 +453,12 @@ def main(args) -> int:
             return 2
         periods = len(path[2].references)
     out.mkdir(parents=True, exist_ok=True)
+    if held:
+        (out / HELD_ORBIT).write_text(held[2])
+        reference = str((out / HELD_ORBIT).resolve())
     phase = ["flying"]  # where an interrupt lands: flying, analysing (the nodes are stopped by then)
     try:
-        return _run(args, out, periods, controller, policy, phase, reference, path)
+        return _run(args, out, periods, controller, policy, phase, reference, path, wind, held)
     except KeyboardInterrupt:  # the nodes are stopped (stop_all); the bag is closed by the recorder
         return interrupted(out, periods, phase[0])
     except NodesEnded as exc:
@@ -435,8 +485,10 @@ def check_reference(reference: str | None, variant: str) -> str | None:
 
 
 def _run(args, out: Path, periods: int, controller: str, policy: str | None = None, phase: list | None = None,
-         reference: str | None = None, path: tuple | None = None) -> int:
-    """The demo's flight; ``path``: (path file, PathSpec, Plan) of --path."""
+         reference: str | None = None, path: tuple | None = None, wind: Wind | None = None,
+         held: tuple | None = None) -> int:
+    """The demo's flight; ``path``: (path file, PathSpec, Plan) of --path; ``wind``: the plant's (--wind),
+    ``held``: held_wind's (the orbit held in its steady part; the reference file is ``reference``)."""
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,
@@ -445,6 +497,9 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
             else f"{who} in lock-step")
     start = (f"a path of {len(path[1].segments)} segments from the hover orbit" if path else
              "the paper's initial state")
+    if wind is not None:
+        start += (f" in the wind {as_mapping(wind)} m/s, holding its place on {held[0]} (told the wind "
+                  f"{list(held[1])} m/s)" if held else f" in the wind {as_mapping(wind)} m/s (not told)")
     print(f"fwuav demo: {periods} periods from {start}, {variant} model, {mode}; output {out}", flush=True)
     mpc_params = {k: v for k, v in (("controller", controller), ("time_budget_s", args.time_budget),
                                     ("max_iterations", args.max_iterations),
@@ -456,7 +511,7 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                                     ("delta_rates", getattr(args, "delta_rates", None)),
                                     ("policy", policy), ("path", path and path[0])) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path))
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path), wind)
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference)
     if phase is not None:
         phase[0] = "analysing"
@@ -488,7 +543,14 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
         "solves": solves,
         "uncontrolled_status": flight.free_status,
         "error_uncontrolled_max": finite(np.nanmax(flight.err_u)) if len(flight.err_u) else None,
+        "position_error_at_end_m": flight.boundaries[-1]["position_error_m"],
+        "position_error_max_from_half_m": max((b["position_error_m"] for b in flight.boundaries[periods // 2:]
+                                               if b["position_error_m"] is not None), default=None),
     }
+    if wind is not None:
+        summary["wind"] = {"plant": as_mapping(wind), "held_orbit": held[0] if held else None,
+                           "told_mps": list(held[1]) if held else None,
+                           "reference_file": reference if held else None}
     if path:
         summary.update(path_file=path[0], path=followed["segments"],
                        final_position_error_m=followed["final_position_error_m"])
@@ -511,7 +573,7 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
 
 
 #: What ./fwuav demo writes into its folder (``--force`` removes these and nothing else).
-DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", "summary.json", "uncontrolled.npz", "fig4.png", "fig4.svg",
+DEMO_OUTPUTS = ("bag", "logs", "scenario.yaml", HELD_ORBIT, "summary.json", "uncontrolled.npz", "fig4.png", "fig4.svg",
                 "error.png", "error.svg", "path.png", "path.svg", LAYOUT_FILE,
                 "fig4_mpc.png", "fig4_mpc.svg")  # the figure's name before 2026-12-22, in older demo folders
 
@@ -583,6 +645,13 @@ def print_summary(s: dict) -> None:
         print(f"uncontrolled: {s['uncontrolled_status']}")
     if s["error_uncontrolled_max"] is not None:
         print(f"uncontrolled error reaches {s['error_uncontrolled_max']:.1f}; demo wall time {s['wall_time_s']:.1f} s")
+    if "wind" in s:
+        end, most = s["position_error_at_end_m"], s["position_error_max_from_half_m"]
+        cm = lambda v: "-" if v is None else f"{v * 100:.2f} cm"  # noqa: E731
+        held = (f"holding its place on {s['wind']['held_orbit']} (told {s['wind']['told_mps']} m/s)"
+                if s["wind"]["held_orbit"] else "on the hover orbit (not told)")
+        print(f"wind {s['wind']['plant']} m/s, {held}: position error at the end {cm(end)}, largest from period "
+              f"{s['periods'] // 2} on {cm(most)}")
     if "path" in s:
         print(f"\n{'segment':>7} {'kind':>5} {'target [m]':>22} {'periods':>7} {'error [cm]':>10} {'cross-track [cm]':>16}")
         for i, g in enumerate(s["path"]):

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import ranged
+from fwuav_sim.verb import add_wind, ranged
 
 NAME = "demo"
 HELP = "the paper's closed loop: sim + MPC (or --controller) + recorder, figures and a summary"
@@ -85,6 +85,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "relative to the start) from the hover orbit; the orbits it needs are found first (the "
                              "shipped family, the orbit cache, else computed into it); summary.json gets a path entry "
                              "per segment and path.png the track")
+    add_wind(parser)
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
                         help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")

@@ -188,6 +188,21 @@ class Wind:
 CALM = Wind()
 
 
+def as_mapping(wind: Wind) -> dict:
+    """The wind as a scenario's ``wind:`` mapping (plain floats; scenario.parse_wind reads it back)."""
+    out: dict = {}
+    if any(wind.steady_mps):
+        out["steady_mps"] = list(wind.steady_mps)
+    if wind.gusts:
+        out["gusts"] = [{"amplitude_mps": g.amplitude_mps, "direction": list(g.direction), "onset_s": g.onset_s,
+                         "duration_s": g.duration_s} for g in wind.gusts]
+    if wind.turbulence is not None:
+        t = wind.turbulence
+        out["turbulence"] = {"sigma_mps": list(t.sigma_mps), "length_m": list(t.length_m), "speed_mps": t.speed_mps,
+                             "heading_rad": t.heading_rad, "seed": t.seed, "n_modes": t.n_modes}
+    return out
+
+
 def batch_winds(wind: Wind | Sequence[Wind] | None, B: int) -> tuple[Wind, ...] | None:
     """One Wind per trajectory of a batch of B, or None if all are calm."""
     if wind is None:
