@@ -11,7 +11,7 @@ fwuav_recorder:
     output: ""
     # record every topic whose name starts with one of these; a prefix without a leading / is in the recorder's namespace (fwuav/ under __ns:=/uav1 is /uav1/fwuav/) (a list of strings)
     prefixes: ["fwuav/", "/clock", "/tf", "/tf_static"]
-    # log time of each message: clock (last /clock, simulation time) | wall (a string)
+    # log time of each message: clock (simulation time: the last /clock, or a simulator stream's stamp if later) | wall (a string)
     time_source: clock
     # close an MCAP chunk at this uncompressed size [bytes] (an integer in [1024, 1073741824])
     chunk_bytes: 262144

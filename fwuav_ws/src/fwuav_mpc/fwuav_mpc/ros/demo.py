@@ -55,23 +55,27 @@ def _domain() -> int | None:
 
 
 def demo_scenario(out: Path, variant: str, periods: int, delta_rates: str = "with", reference: str | None = None,
-                  on_orbit: bool = False, wind: Wind | None = None) -> Path:
+                  on_orbit: bool = False, wind: Wind | None = None, wind_start: str = "perturbed") -> Path:
     """The flown scenario: the reference orbit's model and kinematics (so the simulator's period is
     the controller's) with the paper's initial state and ``delta_rates`` (docs/model.md §3.3); with
     another ``reference`` than the variant's hover orbit (a forward orbit, say), its initial state moved
     by the paper's perturbation (the tangent offset of the paper's initial state from the hover orbit:
     the same weighted error); ``on_orbit``: from the orbit's own initial state (a path starts hovering on
-    it); ``wind``: flown in it from the paper's initial state itself (the reference is then the orbit held in
-    its steady part, held_wind); written next to the results."""
+    it); ``wind``: flown in it, from the paper's perturbation of the orbit held in its steady part (held_wind:
+    ``reference``) or, ``wind_start`` "paper", from the paper's initial state itself (a hover trim that
+    the wind meets at t = 0); written next to the results."""
     name = reference or REFERENCE[variant]
     doc = yaml.safe_load(resolve(name).read_text())
     for key in ("orbit", "wind", "mean_velocity"):
         doc.pop(key, None)
     doc.setdefault("model", {})["delta_rates"] = delta_rates
     if wind is not None:
-        doc["initial_state"] = yaml.safe_load(resolve(INITIAL).read_text())["initial_state"]
+        literal = wind_start == "paper" or name == REFERENCE[variant]
+        doc["initial_state"] = (yaml.safe_load(resolve(INITIAL).read_text())["initial_state"] if literal
+                                else perturbed_like_the_paper(name, variant))
         doc["wind"] = as_mapping(wind)
-        what = f"{INITIAL} initial state in the wind {doc['wind']}"
+        what = (f"{INITIAL} initial state" if literal else f"the paper's perturbation of {REFERENCE[variant]} "
+                f"applied to the held orbit's initial state") + f", in the wind {doc['wind']}"
     elif on_orbit:
         what = f"the {name} orbit's own initial state"
     elif name == REFERENCE[variant]:
@@ -212,6 +216,11 @@ def not_flown_as_commanded(sc, X: np.ndarray, cmds: list, periods: int, sixth: s
     return late
 
 
+#: A weighted error at or below this is on the orbit (the campaigns' stabilised tolerance): Delta = 0 there is
+#: an answer, not a fallback (outcome).
+SETTLED = 0.05
+
+
 def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int, sim_rc: int,
             late: list[int] = (), path: dict | None = None) -> tuple[bool, list[str]]:
     """Stabilised, and the reasons if not: the error at the last boundary exceeds the initial one,
@@ -230,8 +239,13 @@ def outcome(boundaries: list[dict], solves: list[dict], cmds: list, periods: int
         why.append(f"error at the last boundary {eN:.4f} exceeds the initial {e0:.4f}")
     answered = {c.period_index: c for c in cmds}
     missing = [p for p in range(periods) if p not in answered]
-    if path is None:  # hovering, Delta = 0 is the uncontrolled flight: a controller that sends it does nothing
-        zero = [p for p in range(periods) if p in answered and not np.any(np.asarray(answered[p].delta))]
+    if path is None:  # hovering, Delta = 0 is the uncontrolled flight: a controller that sends it away from the
+        # orbit does nothing (on it, within the campaigns' tolerance, no correction may be the answer: a held orbit
+        # in wind, whose real-time MPC found no step that lowers J); a failed solve always counts
+        failed = {v["period"] for v in solves if not v["success"]}
+        off = {i for i, b in enumerate(boundaries) if b["error_controlled"] is None or b["error_controlled"] > SETTLED}
+        zero = [p for p in range(periods) if p in answered and not np.any(np.asarray(answered[p].delta))
+                and (p in failed or p in off)]
     else:  # on a path the orbit itself may need no correction: only the controller's own failures count
         zero = sorted({v["period"] for v in solves if not v["success"]})
     if missing:
@@ -395,6 +409,9 @@ def held_wind(wind: Wind, variant: str) -> tuple[str, tuple, str] | None:
 def main(args) -> int:
     path_file = getattr(args, "path", None)
     wind_spec = getattr(args, "wind", None)
+    if getattr(args, "wind_start", None) is not None and wind_spec is None:
+        print("fwuav demo: --wind-start: where a demo in wind starts, for --wind only", file=sys.stderr)
+        return 2
     if wind_spec is not None and (path_file or getattr(args, "reference", None)):
         print(f"fwuav demo: --wind: the demo in wind holds the paper's position on the orbit it picks for the wind "
               f"(without {'--path' if path_file else '--reference'})", file=sys.stderr)
@@ -498,6 +515,8 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     start = (f"a path of {len(path[1].segments)} segments from the hover orbit" if path else
              "the paper's initial state")
     if wind is not None:
+        if held and (getattr(args, "wind_start", None) or "perturbed") == "perturbed":
+            start = "the paper's perturbation of the held orbit"
         start += (f" in the wind {as_mapping(wind)} m/s, holding its place on {held[0]} (told the wind "
                   f"{list(held[1])} m/s)" if held else f" in the wind {as_mapping(wind)} m/s (not told)")
     print(f"fwuav demo: {periods} periods from {start}, {variant} model, {mode}; output {out}", flush=True)
@@ -511,7 +530,8 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                                     ("delta_rates", getattr(args, "delta_rates", None)),
                                     ("policy", policy), ("path", path and path[0])) if v is not None}
     t0 = time.perf_counter()
-    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path), wind)
+    scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path), wind,
+                             getattr(args, "wind_start", None) or "perturbed")
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference)
     if phase is not None:
         phase[0] = "analysing"
@@ -549,6 +569,7 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     }
     if wind is not None:
         summary["wind"] = {"plant": as_mapping(wind), "held_orbit": held[0] if held else None,
+                           "start": getattr(args, "wind_start", None) or "perturbed",
                            "told_mps": list(held[1]) if held else None,
                            "reference_file": reference if held else None}
     if path:

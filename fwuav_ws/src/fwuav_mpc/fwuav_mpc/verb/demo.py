@@ -86,6 +86,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "shipped family, the orbit cache, else computed into it); summary.json gets a path entry "
                              "per segment and path.png the track")
     add_wind(parser)
+    parser.add_argument("--wind-start", choices=["perturbed", "paper"], default=None,
+                        help="with --wind: start from the paper's perturbation of the orbit held in the wind (default: "
+                             "the same weighted error as the paper's start, as --reference does) or from the paper's "
+                             "initial state itself (a hover trim the wind meets at t = 0; docs/wind.md)")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
                         help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")
