@@ -273,3 +273,15 @@ def test_the_mpc_settings_with_another_controller_are_refused(tmp_path, ros_env)
     assert run.returncode == 2, run.stdout + run.stderr
     assert "--max-iterations, --seed: the two-period MPC's settings, for --controller mpc only" in run.stderr
     assert not out.exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--wind", "1,2"], "fwuav demo: --wind: '1,2' is neither VX,VY,VZ [m/s] nor a wind file"),
+    (["--wind", "-0.5,0,0", "--reference", "hover_abdomen"], "fwuav demo: --wind: the demo in wind holds the paper's"),
+    (["--wind-start", "paper"], "fwuav demo: --wind-start: where a demo in wind starts, for --wind only"),
+])
+def test_demo_refuses_a_bad_wind_before_any_work(tmp_path, ros_env, args, message):
+    out = tmp_path / "run"
+    run = demo(out, ros_env, *args)
+    assert run.returncode == 2 and message in run.stderr, run.stdout + run.stderr
+    assert not out.exists() or not any(out.iterdir())

@@ -239,3 +239,45 @@ def test_a_wrong_field_name_in_the_layout_fails(node, demo_run, tmp_path):
                            "/fwuav/controller_state"}, errors
     assert "has no field 'pos'" in errors["/fwuav/body_state.pos.x"]
     assert "has no field 'orientation'" in errors["/fwuav/odometry.pose.orientation.x"]
+
+
+# --------------------------------------------------------------------------------------------------
+# A demo in a steady headwind (docs/wind.md): the wind on its topic, in the bag and in the layout
+
+
+@pytest.fixture(scope="module")
+def wind_demo(tmp_path_factory, ros_env) -> Path:
+    out = tmp_path_factory.mktemp("foxglove_wind") / "run"
+    run = subprocess.run([str(ROOT / "fwuav"), "demo", "--wind", "-0.5,0,0", "--periods", "2", "-o", str(out)],
+                         env=ros_env, capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+    assert "holding its place on family/orbit_paper_varying_vx+0.50_vz+0.00" in run.stdout, run.stdout
+    return out
+
+
+def test_wind_demo_holds_its_place_and_records_the_wind(node, wind_demo):
+    """The demo in a 0.5 m/s headwind: the held orbit's file is the 0.5 m/s forward orbit seen from the ground
+    (it closes in place in its wind), the summary names the wind and the position error, the bag opens in
+    Foxglove with /fwuav/wind (-0.5, 0, 0 at every substep), and every panel of the layout, the wind's too,
+    resolves against it."""
+    from fwuav_sim.bag import decoded
+    from fwuav_sim.model.simulate import simulate
+    from fwuav_sim.scenario import load_scenario
+
+    held = load_scenario(str(wind_demo / "held_orbit.yaml"))
+    assert held.wind.steady_mps == (-0.5, 0.0, 0.0) and held.mean_velocity == (0.0, 0.0, 0.0)
+    tr = simulate(held.model, held.kinematics, held.state0, 1, 200, wind=held.wind)
+    assert np.abs(tr.x[0, -1] - tr.x[0, 0]).max() < 1e-6  # held in place (the orbit's own residual: 4e-14 m)
+    summary = json.loads((wind_demo / "summary.json").read_text())
+    assert summary["wind"]["plant"] == {"steady_mps": [-0.5, 0.0, 0.0]} and summary["wind"]["told_mps"] == [-0.5, 0, 0]
+    assert summary["outcome"] == "stabilised" and summary["position_error_at_end_m"] < 0.05
+    w = np.array([[m.vector.x, m.vector.y, m.vector.z] for _, m in decoded(wind_demo / "bag", {"/fwuav/wind"})])
+    assert w.shape == (2 * S + 1, 3) and (w == [-0.5, 0.0, 0.0]).all()
+    result = foxglove_check(node, wind_demo / "bag", wind_demo / LAYOUT_FILE)
+    assert_opens_in_foxglove(result, wind_demo / "bag", CLOSED_LOOP | {"/fwuav/wind"})
+    items = result["layout"]
+    assert "Plot!wind" in {i["panel"] for i in items}
+    for i in items:
+        assert i["error"] is None and i["messages"] > 0, i
+    wind = [i for i in items if i["panel"] == "Plot!wind" and i["role"] == "series"]
+    assert len(wind) == 3 and [i["sample"] for i in wind] == [-0.5, 0.0, 0.0]

@@ -101,7 +101,7 @@ SCENARIO = {
         r"kinematics\.f: must be in \(0, inf\) Hz, got -11\.7", ["out.npz"]),
 }
 
-SCENARIO.update({  # wind (docs/model.md §4.1): in the scenario, on the command line, as a node parameter
+SCENARIO.update({  # wind (docs/model.md §4.4): in the scenario, on the command line, as a node parameter
     "wind_not_a_vector": (lambda t: fwuav("simulate", "hover_abdomen", "-o", t / "out.npz", "--wind", "1,2"),
                           r"--wind: '1,2' is neither VX,VY,VZ \[m/s\] nor a wind file \(shipped: gust_head_0\.5, ",
                           ["out.npz"]),

@@ -13,7 +13,7 @@ fwuav_sim:
     reference: ""
     # aerodynamic model variant (paper | consistent); empty: the scenario's (a string)
     variant: ""
-    # the air's velocity: VX,VY,VZ [m/s, NED] or a wind file (path or shipped name, e.g. wind/gust_head_0.5); empty: the scenario's wind (none: still air); docs/model.md §4.1 (a string)
+    # the air's velocity: VX,VY,VZ [m/s, NED] or a wind file (path or shipped name, e.g. wind/gust_head_0.5); empty: the scenario's wind (none: still air); docs/model.md §4.4 (a string)
     wind: ""
     # integrator steps per flapping period (an integer in [1, 100000])
     substeps_per_period: 100

@@ -14,7 +14,7 @@ Layout (every key is checked; unknown keys are refused)::
     wind:         {steady_mps: [3], gusts: [{amplitude_mps, direction: [3], onset_s, duration_s}, ...],
                    turbulence: {sigma_mps: [3], length_m: [3], speed_mps: 1, heading_rad: 0, seed: 0,
                                 n_modes: 256}}   # optional, every part optional: the air's velocity
-                                                 # (model/wind.py, docs/model.md §4.1); none: still air
+                                                 # (model/wind.py, docs/model.md §4.4); none: still air
     mean_velocity: [3]   # optional, m/s NED: an orbit's displacement per period over T (0: hover;
                          # written by ./fwuav orbit: x(t + T) = x(t) + v T on the orbit, docs/maneuvers.md)
     orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover and ./fwuav orbit, not read
@@ -192,7 +192,7 @@ def with_wind(scenario: Scenario, wind: Wind | None) -> Scenario:
 
 def orbit_in_wind(orbit: Scenario, wind_mps) -> Scenario:
     """The same flight through the air in a steady wind w [m/s, NED] (Galilean invariance, docs/model.md
-    §4.1): the start's velocity and the mean velocity plus w, flown in w. The orbit of air speed v seen in the
+    §4.4): the start's velocity and the mean velocity plus w, flown in w. The orbit of air speed v seen in the
     wind -v holds its place: hovering in a headwind of 0.5 m/s is the 0.5 m/s forward orbit in -0.5 m/s."""
     from dataclasses import replace
 

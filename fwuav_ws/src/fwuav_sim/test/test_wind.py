@@ -1,4 +1,4 @@
-"""Wind (model/wind.py; docs/model.md §4.1): each kind's shape and statistics against its own
+"""Wind (model/wind.py; docs/model.md §4.4): each kind's shape and statistics against its own
 definition, the wind in the dynamics against Galilean invariance (hovering in a headwind is forward
 flight through the air), the compiled kernel against the numpy reference, and every refusal."""
 from __future__ import annotations

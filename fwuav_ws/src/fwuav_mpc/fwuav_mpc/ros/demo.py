@@ -31,7 +31,8 @@ from fwuav_sim.path import Plan, PathError, floor_failures, load_path, path_repo
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.model.wind import Wind, as_mapping
-from fwuav_sim.scenario import REFERENCE, ScenarioError, held_orbit_document, load_scenario, load_wind, resolve
+from fwuav_sim.scenario import REFERENCE, ScenarioError, load_scenario, load_wind, resolve
+from fwuav_sim.studies.family import held_orbit
 from fwuav_sim.topics import topic
 
 from fwuav_mpc.control.controller import ControllerError, ControlSetup
@@ -387,25 +388,6 @@ def plan_of(path_file: str, variant: str) -> tuple:
 HELD_ORBIT = "held_orbit.yaml"  #: the orbit held in the demo's steady wind (--wind), in its folder
 
 
-def held_wind(wind: Wind, variant: str) -> tuple[str, tuple, str] | None:
-    """The orbit a controller holds its place on in ``wind``: the family orbit (docs/maneuvers.md) whose
-    velocity through the air is minus the wind's steady part in the x-z plane (a headwind of 0.5 m/s: the
-    0.5 m/s forward orbit), found or computed (the orbit cache), and held in that steady wind. The lateral
-    part is not held (the vehicle is symmetric: no orbit of this model flies sideways) and gusts and turbulence
-    are not told. Returns (orbit name, the held wind (3,) [m/s], its held_orbit_document) or None when the
-    wind has no steady part in the plane (the reference is then the hover orbit, still air). PathError if
-    no orbit is found."""
-    from fwuav_sim.studies.family import Family
-
-    w = np.asarray(wind.steady_mps, dtype=float) * np.array([1.0, 0.0, 1.0])
-    if not np.any(w):
-        return None
-    family = Family(variant, compute=True, report=lambda line: print(f"fwuav demo: {line}", flush=True))
-    name = family.orbit_for(tuple(-w))
-    held = tuple(float(c) for c in w)
-    return name, held, held_orbit_document(load_scenario(name), name, held)
-
-
 def main(args) -> int:
     path_file = getattr(args, "path", None)
     wind_spec = getattr(args, "wind", None)
@@ -443,7 +425,7 @@ def main(args) -> int:
         if wind_spec is not None:
             try:
                 wind = load_wind(wind_spec)
-                held = held_wind(wind, args.variant)
+                held = held_orbit(wind, args.variant, report=lambda line: print(f"fwuav demo: {line}", flush=True))
             except (ScenarioError, PathError) as exc:
                 print(f"fwuav demo: --{exc}" if str(exc).startswith("wind") else f"fwuav demo: --wind: {exc}",
                       file=sys.stderr)
@@ -505,7 +487,7 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
          reference: str | None = None, path: tuple | None = None, wind: Wind | None = None,
          held: tuple | None = None) -> int:
     """The demo's flight; ``path``: (path file, PathSpec, Plan) of --path; ``wind``: the plant's (--wind),
-    ``held``: held_wind's (the orbit held in its steady part; the reference file is ``reference``)."""
+    ``held``: family.held_orbit's (the orbit held in its steady part; the reference file is ``reference``)."""
     variant = args.variant
     rtf = float(getattr(args, "real_time_factor", 0.0) or 0.0)
     who = {"mpc": "MPC", "rt-mpc": "real-time MPC", "learned": "learned controller"}.get(controller,

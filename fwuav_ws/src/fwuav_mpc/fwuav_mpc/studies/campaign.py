@@ -27,7 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fwuav_sim.scenario import REFERENCE
+from fwuav_sim.scenario import REFERENCE, ScenarioError, load_wind, with_wind
+from fwuav_sim.studies.family import held_orbit_file
 
 from fwuav_mpc.control.perturbation import MPC_STUDY_BLOCKS, draw, perturbed_state
 from fwuav_mpc.control.problem import WEIGHTINGS
@@ -78,16 +79,23 @@ class CampaignConfig:
     mpc_solver: str = ""  #: the MPC's SolverOptions or the real-time MPC's RealTimeOptions as sorted JSON (solver_settings)
     controller_source: str = ""  #: sha256 of a MODULE:CLASS / file.py:CLASS controller's file or of the learned policy ("" built in)
     policy: str = ""  #: the learned controller's policy file ("" the shipped one, or another controller)
+    #: The wind axis (docs/wind.md): run r flies in winds[(r // len(scales)) % len(winds)] (scenario.load_wind's
+    #: specs; "" still air), from the perturbed orbit held in its steady x-z part (family.held_orbit; the
+    #: controller is told that part). ("",): still air only, and the table has no wind column.
+    winds: tuple[str, ...] = ("",)
 
     def to_json(self) -> dict:
         d = asdict(self)
-        d["block_sizes"], d["scales"] = list(self.block_sizes), list(self.scales)
+        d["block_sizes"], d["scales"], d["winds"] = list(self.block_sizes), list(self.scales), list(self.winds)
+        if self.winds == ("",):
+            del d["winds"]  # a still-air campaign's config reads as before the axis
         return d
 
     @staticmethod
     def from_json(d: dict) -> "CampaignConfig":
         d = dict(d)
         d["block_sizes"], d["scales"] = tuple(d["block_sizes"]), tuple(d["scales"])
+        d["winds"] = tuple(d.get("winds", ("",)))
         d.setdefault("weighting", "paper")  # a campaign written before the weighting was a setting used the paper's
         d.setdefault("mpc_solver", NOT_RECORDED if d["controller"] == "mpc" else "")
         return CampaignConfig(**d)
@@ -162,7 +170,7 @@ def policy_source(controller: str, policy: str | None) -> tuple[str, str]:
 
 def make_config(preset: str, scales=None, periods: int = 12, controller: str = "rt-mpc", variant: str = "paper",
                 seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
-                weighting: str = WEIGHTINGS[0], policy: str | None = None) -> CampaignConfig:
+                weighting: str = WEIGHTINGS[0], policy: str | None = None, winds=None) -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
     if preset not in PRESETS:
         raise CampaignError(f"--preset {preset!r}: unknown (known: {', '.join(PRESETS)})")
@@ -187,10 +195,19 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
         raise CampaignError(f"--mpc-iterations {mpc_iterations!r}: expected an integer >= 1")
     if weighting not in WEIGHTINGS:
         raise CampaignError(f"--weighting {weighting!r}: expected one of {', '.join(WEIGHTINGS)}")
+    winds = tuple("" if w in ("", "calm") else w for w in (winds or ("",)))
+    if len(set(winds)) != len(winds):
+        raise CampaignError(f"--wind {' '.join(w or 'calm' for w in winds)}: repeated wind")
+    for w in winds:
+        if w:
+            try:
+                load_wind(w)
+            except ScenarioError as exc:
+                raise CampaignError(f"--{exc}") from None
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
                           float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations),
-                          source, policy)
+                          source, policy, winds)
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
@@ -215,15 +232,20 @@ def plant(variant: str):
                                substeps_per_period=orbit.substeps_per_period)
 
 
-def _controller(cfg: CampaignConfig):
-    """(reference orbit, controller) per worker process, built once per campaign setting; the MPC
-    from the campaign's recorded solver settings (solver_settings). Reset before every run."""
-    key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver, cfg.policy, cfg.controller_source)
+def _controller(cfg: CampaignConfig, wind: str = ""):
+    """(reference orbit, controller) per worker process, built once per campaign setting and wind; the MPC
+    from the campaign's recorded solver settings (solver_settings). Reset before every run. In a wind with a
+    steady x-z part the reference is the orbit held in it (family.held_orbit_file)."""
+    key = (cfg.controller, cfg.variant, cfg.weighting, cfg.mpc_solver, cfg.policy, cfg.controller_source, wind)
     if key not in _CACHE:
         from fwuav_mpc.control.registry import make_controller
         from fwuav_mpc.control.solver import SolverOptions
 
         orbit, setup = plant(cfg.variant)
+        held = held_orbit_file(load_wind(wind), cfg.variant) if wind else None
+        if held:
+            setup = replace(setup, reference=held)
+            orbit = setup.orbit
         options = {}
         if cfg.controller == "mpc":
             options = {"weighting": cfg.weighting,
@@ -255,12 +277,14 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     from fwuav_mpc.control.loop import fly
 
     cfg, run_id = item
-    orbit, controller = _controller(cfg)
-    controller.reset()
     k = run_id % len(cfg.scales)
+    wind = cfg.winds[(run_id // len(cfg.scales)) % len(cfg.winds)]
+    orbit, controller = _controller(cfg, wind)
+    controller.reset()
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)
-    flight = fly(controller, cfg.periods, replace(orbit, state0=perturbed_state(orbit.state0, d)), on_error="stop")
+    start = replace(orbit, state0=perturbed_state(orbit.state0, d))
+    flight = fly(controller, cfg.periods, with_wind(start, load_wind(wind)) if wind else start, on_error="stop")
     errors = flight.padded_errors(cfg.periods)
     deltas = [c.delta for c in flight.commands]
     outcome = ("controller_error" if flight.controller_failed else "left_envelope" if flight.status is not None
@@ -276,6 +300,8 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
                 "solver_unsuccessful": sum(int(not c.success) for c in flight.commands),
                 "delta_min_rad": min([0.0] + [float(x.min()) for x in deltas]),
                 "delta_max_rad": max([0.0] + [float(x.max()) for x in deltas])})
+    if cfg.winds != ("",):
+        row["wind"] = wind or "calm"
     return row
 
 
@@ -291,6 +317,8 @@ def schema(cfg: CampaignConfig | None = None):
              ("periods_flown", pa.int32()), ("status", pa.string()), ("solve_time_median_s", f64),
              ("solve_time_max_s", f64), ("solver_iterations", pa.int64()), ("solver_unsuccessful", pa.int32()),
              ("delta_min_rad", f64), ("delta_max_rad", f64)]
+    if cfg is not None and cfg.winds != ("",):
+        cols.append(("wind", pa.string()))
     meta = {"fwuav.campaign": json.dumps(cfg.to_json(), sort_keys=True)} if cfg else None
     return pa.schema(cols, metadata=meta)
 

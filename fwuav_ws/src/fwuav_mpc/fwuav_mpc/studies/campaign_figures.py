@@ -46,8 +46,14 @@ def write_outputs(table, out: Path) -> dict:
 
     fig, ax = plt.subplots(figsize=(6, 4))
     x = [s["scale"] for s in per_scale]
-    for o, style in zip(OUTCOMES, ("o-", "s--", "^:", "d-.")):
-        ax.plot(x, [s[f"fraction_{o}"] for s in per_scale], style, label=o.replace("_", " "))
+    if "per_wind" in summary:  # the wind axis: the stabilised fraction against the scale, a line per wind
+        for w in summary["per_wind"]:
+            ax.plot([s["scale"] for s in w["per_scale"]], [s["fraction_stabilised"] for s in w["per_scale"]], "o-",
+                    label=f"stabilised, wind {w['wind']}")
+        ax.set_title("stabilised fraction against scale, per wind")
+    else:
+        for o, style in zip(OUTCOMES, ("o-", "s--", "^:", "d-.")):
+            ax.plot(x, [s[f"fraction_{o}"] for s in per_scale], style, label=o.replace("_", " "))
     ax.set_xscale("log")
     ax.set_ylim(-0.03, 1.03)
     ax.set_xlabel("perturbation scale")

@@ -76,10 +76,21 @@ def summarize(table, bound_from: int = 10) -> dict:
             bound["note"] = "no run started below 1 and stayed in the envelope"
             decay["note"] = "needs the ultimate bound"
     meta = (table.schema.metadata or {}).get(b"fwuav.campaign")
+    extra = {}
+    if "wind" in cols:  # the wind axis (docs/wind.md): the outcome fractions per wind, and per wind and scale
+        winds = np.array(cols["wind"], dtype=object)
+        extra["per_wind"] = [
+            {"wind": w, "runs": int((winds == w).sum()),
+             **{f"fraction_{o}": float(np.mean(outcome[winds == w] == o)) for o in OUTCOMES},
+             "per_scale": [{"scale": float(s), "runs": int(((winds == w) & (scales == s)).sum()),
+                            **{f"fraction_{o}": float(np.mean(outcome[(winds == w) & (scales == s)] == o))
+                               for o in OUTCOMES}}
+                           for s in sorted(set(scales[winds == w].tolist()))]}
+            for w in dict.fromkeys(cols["wind"])]
     return {"runs": n, "periods": periods, "campaign": json.loads(meta) if meta else None,
             "fraction": {o: float(np.mean(outcome == o)) if n else None for o in OUTCOMES},
             "controller_errors": int(np.sum(outcome == "controller_error")),
-            "per_scale": per_scale, "ultimate_bound": bound, "decay_rate_per_period": decay}
+            "per_scale": per_scale, "ultimate_bound": bound, "decay_rate_per_period": decay, **extra}
 
 
 def strict_json(obj) -> str:

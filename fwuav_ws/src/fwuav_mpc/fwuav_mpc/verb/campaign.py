@@ -41,6 +41,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                              "and results do not depend on load; default 40, the controller's)")
     parser.add_argument("--weighting", default="boundaries",
                         help="knot weights of the MPC cost: boundaries (default) or paper (docs/model.md §8.2)")
+    parser.add_argument("--wind", nargs="+", metavar="SPEC", default=None,
+                        help="the wind axis: run r flies in the ((r // len(scales)) mod N)-th of these (VX,VY,VZ [m/s, NED], a "
+                             "wind file, or calm), from the perturbed orbit held in its steady x-z part (docs/wind.md); "
+                             "default: still air")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT")
@@ -61,7 +65,7 @@ def main(args: argparse.Namespace) -> int:
         if args.scheduler is not None:
             check_address(args.scheduler)
         cfg = make_config(args.preset, args.scales, args.periods, args.controller, args.variant, args.seed,
-                          args.tolerance, args.mpc_iterations, args.weighting, args.policy)
+                          args.tolerance, args.mpc_iterations, args.weighting, args.policy, args.wind)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         check_controller(cfg)

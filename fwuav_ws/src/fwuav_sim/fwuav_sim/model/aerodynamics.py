@@ -69,7 +69,7 @@ def wing_loads(params: MonarchParams, aero: AeroConfig, quad: SpanQuadrature, R:
     """Blade-element loads of both wings (docs/model.md §4).
 
     R (B,3,3), x_dot (B,3), Omega (B,3): body state, x_dot the velocity through the air (the inertial
-    velocity minus the wind, docs/model.md §4.1); Q_w (B,2,3,3), Omega_w (B,2,3): the two wings.
+    velocity minus the wind, docs/model.md §4.4); Q_w (B,2,3,3), Omega_w (B,2,3): the two wings.
     """
     B = R.shape[0]
     if not aero.enabled:

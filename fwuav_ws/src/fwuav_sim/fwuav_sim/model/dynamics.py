@@ -213,7 +213,7 @@ def reduced_dynamics(params: MonarchParams, aero: AeroConfig, quad: SpanQuadratu
                      with_torques: bool = False, wind_I: np.ndarray | None = None) -> Reduced:
     """xi1_dot = (J11 - C J21)^-1 [...] (paper eq. EL_xR) for prescribed Q_i, Omega_i, dOmega_i.
 
-    wind_I (B, 3) [m/s, inertial]: the air's velocity; the wings see x_dot - wind_I (docs/model.md §4.1),
+    wind_I (B, 3) [m/s, inertial]: the air's velocity; the wings see x_dot - wind_I (docs/model.md §4.4),
     everything else the inertial x_dot. None: still air.
 
     Written as [I, -C] (J xi_dot - ad* J xi + L xi - f_a - f_g) = 0 with xi2_dot known; the joint

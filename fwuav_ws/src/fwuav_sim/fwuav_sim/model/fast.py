@@ -391,7 +391,7 @@ def reduced_accel(R_wb, x_dot, omega_b, w_I, tab, row, body, r, cw, paper, aero)
     """x_ddot [m/s^2, inertial] and domega_b/dt [rad/s^2, body] of the reduced dynamics (paper
     Prop. 4; docs/model.md §5), as dynamics.reduced_dynamics. R_wb body to world (9-tuple), x_dot
     [m/s], omega_b [rad/s], w_I the wind [m/s, inertial] (3-tuples; the wings see x_dot - w_I,
-    docs/model.md §4.1); joints Q_bi, Omega_i, dOmega_i from tab[row]."""
+    docs/model.md §4.4); joints Q_bi, Omega_i, dOmega_i from tab[row]."""
     m, g = body[M_TOTAL], body[GRAV]
     v_b = mtv(R_wb, x_dot)
     v_air_b = mtv(R_wb, sub(x_dot, w_I))

@@ -102,7 +102,7 @@ def simulate(model: FlightModel, kin: FlappingKinematics, state0: BodyState, n_p
              backend: str = "numba", wind: Wind | Sequence[Wind] | None = None) -> Trajectory:
     """Integrate B trajectories for n_periods flapping periods at fixed steps h = T / substeps.
 
-    wind: the air's velocity (model/wind.py; docs/model.md §4.1), one for the batch or one per
+    wind: the air's velocity (model/wind.py; docs/model.md §4.4), one for the batch or one per
     trajectory; None or calm: still air.
     backend: 'numba' (compiled hot path, model/fast.py) or 'numpy' (the reference, this package's
     numpy modules); both give the same trajectories (test_fast.py).

@@ -1,5 +1,5 @@
 """Wind: the air's own velocity w_I(t) [m/s, inertial NED frame] in every blade element's velocity
-through the air (docs/model.md §4.1).
+through the air (docs/model.md §4.4).
 
 The field is uniform over the vehicle (its span, ~0.1 m, is small against every scale length here) and
 a function of time only. A ``Wind`` is the sum of three kinds:
@@ -153,7 +153,7 @@ class Turbulence:
 
 @dataclass(frozen=True)
 class Wind:
-    """w_I(t) = steady + sum of gusts + turbulence [m/s, NED] (docs/model.md §4.1)."""
+    """w_I(t) = steady + sum of gusts + turbulence [m/s, NED] (docs/model.md §4.4)."""
 
     steady_mps: Vec3 = (0.0, 0.0, 0.0)
     gusts: tuple[Gust, ...] = field(default=())

@@ -35,7 +35,7 @@ PARAMS = [
           "whose variant and kinematics the scenario flies, if any"),
     Param("variant", "", "aerodynamic model variant (paper | consistent); empty: the scenario's"),
     Param("wind", "", "the air's velocity: VX,VY,VZ [m/s, NED] or a wind file (path or shipped name, e.g. "
-          "wind/gust_head_0.5); empty: the scenario's wind (none: still air); docs/model.md §4.1"),
+          "wind/gust_head_0.5); empty: the scenario's wind (none: still air); docs/model.md §4.4"),
     Param("substeps_per_period", 100, "integrator steps per flapping period", RANGES["substeps_per_period"]),
     Param("periods", 0, "flapping periods to fly; 0 = until stopped", RANGES["periods"]),
     Param("lockstep", True, "wait at each period boundary for that period's command"),

@@ -15,7 +15,8 @@ import numpy as np
 import yaml
 
 from fwuav_sim.path import PathError
-from fwuav_sim.scenario import REFERENCE, SCENARIO_DIR, load_scenario
+from fwuav_sim.model.wind import Wind
+from fwuav_sim.scenario import REFERENCE, SCENARIO_DIR, held_orbit_document, load_scenario
 from fwuav_sim.studies.hover import HoverProblem, vector_from
 from fwuav_sim.studies.orbits import Continuation, continuation, velocity_orbit_document
 
@@ -125,3 +126,36 @@ class Family:
             if 0 < s < speed and np.abs(k / s - d).max() < 1e-9 and s > np.linalg.norm(best_v):
                 best, best_v = path, k
         return best, best_v
+
+
+def held_orbit(wind: Wind, variant: str = "paper", report=None, compute: bool = True) -> tuple[str, tuple, str] | None:
+    """The orbit a controller holds its place on in ``wind`` (docs/wind.md): the family orbit whose velocity
+    through the air is minus the wind's steady part in the x-z plane (a headwind of 0.5 m/s: the 0.5 m/s
+    forward orbit), found or computed (the orbit cache), and held in that steady wind. The lateral part is not
+    held (the vehicle is symmetric: no orbit of this model flies sideways); gusts and turbulence are not told.
+    Returns (orbit name, the held wind (3,) [m/s], its scenario.held_orbit_document) or None when the wind has
+    no steady part in the plane (the reference is then the hover orbit, in still air). PathError if no orbit
+    is found (``compute`` False: if it is neither shipped nor in the cache)."""
+    w = np.asarray(wind.steady_mps, dtype=float) * np.array([1.0, 0.0, 1.0])
+    if not np.any(w):
+        return None
+    name = Family(variant, compute=compute, report=report).orbit_for(tuple(-w))
+    held = tuple(float(c) for c in w)
+    return name, held, held_orbit_document(load_scenario(name), name, held)
+
+
+def held_orbit_file(wind: Wind, variant: str = "paper", report=None, compute: bool = True) -> str | None:
+    """held_orbit's document as a file of the orbit cache (held/, named by its content), for a process that
+    needs a reference by name (a campaign's workers); None in a wind without a steady part in the plane."""
+    import hashlib
+
+    held = held_orbit(wind, variant, report, compute)
+    if held is None:
+        return None
+    out = cache_dir() / "held" / f"held_{hashlib.sha256(held[2].encode()).hexdigest()[:16]}.yaml"
+    if not out.is_file():
+        out.parent.mkdir(parents=True, exist_ok=True)
+        tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+        tmp.write_text(held[2])
+        os.replace(tmp, out)
+    return str(out)

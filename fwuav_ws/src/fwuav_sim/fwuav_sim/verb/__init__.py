@@ -79,7 +79,7 @@ def add_force(parser: argparse.ArgumentParser) -> None:
 
 
 def add_wind(parser: argparse.ArgumentParser) -> None:
-    """``--wind SPEC``: the air the vehicle flies in (scenario.load_wind; docs/model.md §4.1)."""
+    """``--wind SPEC``: the air the vehicle flies in (scenario.load_wind; docs/model.md §4.4)."""
     parser.add_argument("--wind", metavar="SPEC", default=None,
                         help="the air's velocity: VX,VY,VZ [m/s, NED; -0.5,0,0 is a 0.5 m/s headwind], or a wind "
                              "file (path, or shipped: wind/gust_head_0.5, wind/turbulence_light, ...); replaces the "
