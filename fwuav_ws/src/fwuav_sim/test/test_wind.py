@@ -205,3 +205,19 @@ def test_a_wind_that_has_not_started_flies_the_still_air_bits(hover_abdomen, pap
     for name in BodyState._fields:
         assert getattr(a, name).tobytes() == getattr(b, name).tobytes(), name
     assert a.diagnostics["tau"].tobytes() == b.diagnostics["tau"].tobytes()
+
+
+def test_a_turbulent_flight_is_the_same_bits_for_the_same_seed_and_another_for_another(hover_abdomen, paper_model):
+    sc = hover_abdomen
+    t = load_wind_file("turbulence_light")
+    fly = lambda w: simulate(paper_model, sc.kinematics, sc.state0, 1, 100, wind=w)  # noqa: E731
+    a, b = fly(t), fly(load_wind_file("turbulence_light"))
+    assert a.x.tobytes() == b.x.tobytes() and a.Omega.tobytes() == b.Omega.tobytes()
+    other = Wind(turbulence=Turbulence(t.turbulence.sigma_mps, t.turbulence.length_m, t.turbulence.speed_mps, seed=1))
+    assert np.abs(fly(other).x[0, -1] - a.x[0, -1]).max() > 1e-9
+
+
+def load_wind_file(name: str) -> Wind:
+    from fwuav_sim.scenario import load_wind
+
+    return load_wind(f"wind/{name}")
