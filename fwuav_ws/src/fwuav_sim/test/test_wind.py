@@ -221,3 +221,13 @@ def load_wind_file(name: str) -> Wind:
     from fwuav_sim.scenario import load_wind
 
     return load_wind(f"wind/{name}")
+
+
+def test_the_grid_evaluation_is_the_pointwise_one_to_rounding():
+    """The kernel's wind table (Wind.velocity_grid, cos(a + b) expanded) against Wind.velocity at the same
+    stage times, for every kind."""
+    T = 0.37 + np.arange(200) * 0.00085
+    tau = np.array([0.0, 0.8177227988124852, 0.3859740639032449]) * 0.00085
+    w = Wind(steady_mps=(0.1, 0.0, -0.2), gusts=(Gust(0.5, (1.0, 0.0, 0.0), 0.4, 0.1),), turbulence=LIGHT)
+    np.testing.assert_allclose(w.velocity_grid(T, tau), w.velocity((T[:, None] + tau[None, :]).reshape(-1)),
+                               rtol=0, atol=1e-14)

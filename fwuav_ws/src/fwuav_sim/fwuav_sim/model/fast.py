@@ -846,7 +846,7 @@ def wind_table(keys: list, k0: int, n: int, c: np.ndarray) -> np.ndarray:
     out = np.empty((len(keys), n * c.size, 3))
     steps = np.arange(k0, k0 + n, dtype=float)
     for j, (wind, t0, h) in enumerate(keys):
-        out[j] = wind.velocity(((t0 + steps[:, None] * h) + c[None, :] * h).reshape(-1))
+        out[j] = wind.velocity_grid(t0 + steps * h, c * h)  # = wind.velocity((t0 + k h) + c_i h), to rounding
     return out
 
 

@@ -150,6 +150,19 @@ class Turbulence:
                 uvw[lo:lo + block, j] = np.cos(tb[:, None] * omega[j][None, :] + phi[j][None, :]) @ a[j]
         return uvw @ self.axes()
 
+    def velocity_grid(self, T_s: np.ndarray, tau_s: np.ndarray) -> np.ndarray:
+        """w (n s, 3) [m/s, NED] at the times T_s[k] + tau_s[i] (n,), (s,), row k s + i (an integrator's stage
+        times: steps T_k, stage offsets c_i h), by cos(a + b) = cos a cos b - sin a sin b: (n + s) K sines and
+        cosines per axis instead of n s K (velocity's values, to rounding)."""
+        T, tau = np.asarray(T_s, dtype=float), np.asarray(tau_s, dtype=float)
+        a, omega, phi = self.modes
+        uvw = np.empty((T.size, tau.size, 3))
+        for j in range(3):
+            A = T[:, None] * omega[j][None, :] + phi[j][None, :]
+            B = tau[:, None] * omega[j][None, :]
+            uvw[:, :, j] = (np.cos(A) * a[j]) @ np.cos(B).T - (np.sin(A) * a[j]) @ np.sin(B).T
+        return uvw.reshape(-1, 3) @ self.axes()
+
 
 @dataclass(frozen=True)
 class Wind:
@@ -182,6 +195,17 @@ class Wind:
             w += g.velocity(t)
         if self.turbulence is not None:
             w += self.turbulence.velocity(t)
+        return w
+
+    def velocity_grid(self, T_s: np.ndarray, tau_s: np.ndarray) -> np.ndarray:
+        """w_I (n s, 3) [m/s, NED] at T_s[k] + tau_s[i], row k s + i (Turbulence.velocity_grid)."""
+        T, tau = np.asarray(T_s, dtype=float), np.asarray(tau_s, dtype=float)
+        t = (T[:, None] + tau[None, :]).reshape(-1)
+        w = np.broadcast_to(np.asarray(self.steady_mps), (t.size, 3)).copy()
+        for g in self.gusts:
+            w += g.velocity(t)
+        if self.turbulence is not None:
+            w += self.turbulence.velocity_grid(T, tau)
         return w
 
 
