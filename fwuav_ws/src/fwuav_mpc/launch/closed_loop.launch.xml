@@ -14,6 +14,7 @@
   <arg name="lockstep" default="true" description="the simulator waits at each boundary for its command"/>
   <arg name="ahead" default="false" description="the controller answers ahead (set true with lockstep:=false)"/>
   <arg name="real_time_factor" default="1.0" description="free-running pace (lockstep:=false)"/>
+  <arg name="wind" default="" description="the plant's wind (VX,VY,VZ [m/s, NED] or a wind file), told to no controller; ./fwuav demo --wind holds a steady one (docs/wind.md)"/>
   <arg name="bag" default="fwuav_bag" description="bag directory the recorder creates (must not exist or be empty)"/>
   <node pkg="fwuav_mpc" exec="controller_node" name="fwuav_controller" namespace="$(var namespace)" output="screen">
     <param name="controller" value="$(var controller)"/>
@@ -34,5 +35,6 @@
     <param name="wait_for_subscribers" value="2"/>
     <param name="wait_for_controller_s" value="60.0"/>
     <param name="command_timeout_s" value="660.0"/>
+    <param name="wind" value="$(var wind)"/>
   </node>
 </launch>

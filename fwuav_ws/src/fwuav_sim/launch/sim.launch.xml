@@ -9,6 +9,7 @@
   <arg name="real_time_factor" default="1.0" description="free-running (lockstep:=false) pace; 0 = as fast as possible"/>
   <arg name="wait_for_subscribers" default="0" description="hold the first sample until this many subscribers"/>
   <arg name="publish_clock" default="true" description="publish /clock; false for all simulators of a graph but one"/>
+  <arg name="wind" default="" description="the air's velocity: VX,VY,VZ [m/s, NED] or a wind file; empty: the scenario's (docs/wind.md)"/>
   <node pkg="fwuav_sim" exec="sim_node" name="fwuav_sim" namespace="$(var namespace)" output="screen">
     <param name="scenario" value="$(var scenario)"/>
     <param name="periods" value="$(var periods)"/>
@@ -16,5 +17,6 @@
     <param name="real_time_factor" value="$(var real_time_factor)"/>
     <param name="wait_for_subscribers" value="$(var wait_for_subscribers)"/>
     <param name="publish_clock" value="$(var publish_clock)"/>
+    <param name="wind" value="$(var wind)"/>
   </node>
 </launch>
