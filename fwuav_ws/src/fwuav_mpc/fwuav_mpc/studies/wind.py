@@ -150,7 +150,7 @@ def fly_case(case: WindCase) -> dict:
         row["position_error_end_m"] = _num(boundaries[-1]) if complete else None
         row["position_error_max_from_half_m"] = _num(boundaries[half:].max()) if complete else None
     elif case.kind == "gust":
-        onset = min(g.onset_s for g in wind.gusts)
+        onset = min((g.onset_s for g in wind.gusts), default=0.0)
         first = int(math.floor(onset / float(orbit.kinematics.T)))
         row["peak_deviation_m"] = _num(pos.max()) if complete else None
         row["recovery_periods"] = _recovery(errors, first) if complete else None
