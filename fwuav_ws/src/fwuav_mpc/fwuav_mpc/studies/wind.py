@@ -199,12 +199,14 @@ def tables(rows: list[dict]) -> str:
     held = lambda r: "no orbit" if (r["status"] or "").startswith("no orbit") else (  # noqa: E731
         r["held_orbit"] or "hover").split("/")[-1]
     key = lambda r: (r["label"], r["controller"])  # noqa: E731
-    out = ["| wind | start | held orbit | |x - x_d| at 12T [cm] | max from 6T [cm] | median solve [ms] |",
+    out = ["| wind | start | held orbit | \\|x − x_d\\| at 12T [cm] | max from 6T [cm] | median solve [ms] |",
            "| --- | --- | --- | --- | --- | --- |"]
     for r in sorted((r for r in rows if r["kind"] == "hold"), key=lambda r: (r["start"], r["label"])):
         solve = "-" if r["solve_time_median_s"] is None else f"{r['solve_time_median_s'] * 1e3:.0f}"
+        none = (r["status"] or "").startswith("no orbit")
         out.append(f"| {r['label']} ({r['wind']}) | {r['start']} | {held(r)} | "
-                   f"{cm(r['position_error_end_m'])} | {cm(r['position_error_max_from_half_m'])} | {solve} |")
+                   + ("- | - | - |" if none else
+                      f"{cm(r['position_error_end_m'])} | {cm(r['position_error_max_from_half_m'])} | {solve} |"))
     out += ["", "| gust (1 - cos, 0.3-0.5 s) | controller | peak deviation [cm] | recovery [periods] |",
             "| --- | --- | --- | --- |"]
     for r in sorted((r for r in rows if r["kind"] == "gust"), key=key):
