@@ -276,7 +276,7 @@ def test_the_mpc_settings_with_another_controller_are_refused(tmp_path, ros_env)
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--wind", "1,2"], "fwuav demo: --wind: '1,2' is neither VX,VY,VZ [m/s] nor a wind file"),
+    (["--wind", "1,2"], "fwuav demo: --wind: '1,2' is neither VX,VY,VZ [m/s], calm, nor a wind file"),
     (["--wind", "-0.5,0,0", "--reference", "hover_abdomen"], "fwuav demo: --wind: the demo in wind holds the paper's"),
     (["--wind-start", "paper"], "fwuav demo: --wind-start: where a demo in wind starts, for --wind only"),
 ])

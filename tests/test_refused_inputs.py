@@ -103,7 +103,7 @@ SCENARIO = {
 
 SCENARIO.update({  # wind (docs/model.md §4.4): in the scenario, on the command line, as a node parameter
     "wind_not_a_vector": (lambda t: fwuav("simulate", "hover_abdomen", "-o", t / "out.npz", "--wind", "1,2"),
-                          r"--wind: '1,2' is neither VX,VY,VZ \[m/s\] nor a wind file \(shipped: gust_head_0\.5, ",
+                          r"--wind: '1,2' is neither VX,VY,VZ \[m/s\], calm, nor a wind file \(shipped: gust_head_0\.5, ",
                           ["out.npz"]),
     "wind_negative_gust": (lambda t: fwuav("simulate", scenario(t, "g", lambda d: d.update(wind={"gusts": [
         {"amplitude_mps": -1, "direction": [1, 0, 0], "onset_s": 0, "duration_s": 1}]})), "-o", t / "out.npz"),

@@ -280,7 +280,7 @@ def test_still_air_publishes_no_wind(open_loop):
 
 
 @pytest.mark.parametrize("param, value, message", [
-    ("wind", "1,2", "wind: '1,2' is neither VX,VY,VZ [m/s] nor a wind file"),
+    ("wind", "1,2", "wind: '1,2' is neither VX,VY,VZ [m/s], calm, nor a wind file"),
     ("wind", "0,nan,0", "wind: every component must be finite"),
     ("periods", -1, "periods: must be an integer in [0, 10000000], got -1"),
     ("on_timeout", "never", "on_timeout: must be one of hold, stop"),

@@ -55,8 +55,9 @@ def test_a_still_air_campaign_reads_as_before_the_axis(tmp_path):
 
 
 @pytest.mark.parametrize("winds, message", [
-    (["1,2"], "--wind: '1,2' is neither VX,VY,VZ [m/s] nor a wind file"),
+    (["1,2"], "--wind: '1,2' is neither VX,VY,VZ [m/s], calm, nor a wind file"),
     (["calm", ""], "--wind calm calm: repeated wind"),
+    (["1,0,0"], "--wind 1,0,0: no orbit of mean velocity [-1.0, -0.0, -0.0] m/s in the family"),
 ])
 def test_a_bad_wind_axis_is_refused(winds, message):
     with pytest.raises(C.CampaignError, match=message.replace("[", r"\[").replace("]", r"\]")):

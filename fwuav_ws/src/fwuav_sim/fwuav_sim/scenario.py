@@ -152,9 +152,12 @@ def parse_wind(value: Any, path: str = "wind") -> Wind:
 
 def load_wind(spec: str) -> Wind:
     """The wind of a command-line or parameter ``spec``: 'VX,VY,VZ' (steady, m/s NED: the air's velocity,
-    e.g. -0.5,0,0 a 0.5 m/s headwind for a vehicle facing north), or a YAML file of a wind mapping (as a
-    scenario's ``wind:``), by path or shipped name (scenarios/wind/NAME.yaml). ScenarioError in one line."""
+    e.g. -0.5,0,0 a 0.5 m/s headwind for a vehicle facing north), 'calm' (still air), or a YAML file of a
+    wind mapping (as a scenario's ``wind:``), by path or shipped name (scenarios/wind/NAME.yaml).
+    ScenarioError in one line."""
     text = spec.strip()
+    if text == "calm":
+        return Wind()
     parts = text.split(",")
     if len(parts) == 3:
         try:
@@ -169,7 +172,7 @@ def load_wind(spec: str) -> Wind:
         path = resolve(text if text.startswith(("wind/", "/", ".")) or text.endswith((".yaml", ".yml"))
                        else f"wind/{text}")
     except ScenarioError:
-        raise ScenarioError(f"wind: {spec!r} is neither VX,VY,VZ [m/s] nor a wind file (shipped: "
+        raise ScenarioError(f"wind: {spec!r} is neither VX,VY,VZ [m/s], calm, nor a wind file (shipped: "
                             f"{', '.join(shipped_winds())})") from None
     try:
         doc = yamlfile.load(read_text(path), str(path))

@@ -231,3 +231,9 @@ def test_the_grid_evaluation_is_the_pointwise_one_to_rounding():
     w = Wind(steady_mps=(0.1, 0.0, -0.2), gusts=(Gust(0.5, (1.0, 0.0, 0.0), 0.4, 0.1),), turbulence=LIGHT)
     np.testing.assert_allclose(w.velocity_grid(T, tau), w.velocity((T[:, None] + tau[None, :]).reshape(-1)),
                                rtol=0, atol=1e-14)
+
+
+def test_calm_is_still_air_everywhere_a_wind_is_given():
+    from fwuav_sim.scenario import load_wind
+
+    assert load_wind("calm") == Wind() and load_wind(" calm ").calm

@@ -28,7 +28,8 @@ from pathlib import Path
 import numpy as np
 
 from fwuav_sim.scenario import REFERENCE, ScenarioError, load_wind, with_wind
-from fwuav_sim.studies.family import held_orbit_file
+from fwuav_sim.path import PathError
+from fwuav_sim.studies.family import held_orbit, held_orbit_file
 
 from fwuav_mpc.control.perturbation import MPC_STUDY_BLOCKS, draw, perturbed_state
 from fwuav_mpc.control.problem import WEIGHTINGS
@@ -201,9 +202,14 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
     for w in winds:
         if w:
             try:
-                load_wind(w)
+                wind = load_wind(w)
             except ScenarioError as exc:
                 raise CampaignError(f"--{exc}") from None
+            try:  # every worker would try (and fail) to compute it, run after run
+                held_orbit(wind, variant, compute=False)
+            except PathError as exc:
+                raise CampaignError(f"--wind {w}: {exc}; compute it first (./fwuav demo --wind {w} does, into the "
+                                    f"orbit cache)") from None
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
                           float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations),

@@ -1,6 +1,6 @@
 # A 1 - cos discrete gust (MIL-F-8785C 3.7.4 / CS-25.341) of 0.5 m/s peak: a side gust (the air moving east, from the vehicle's left).
 # It starts at 0.3 s (about 3 flapping periods) and lasts 0.2 s (about 2 periods), so it peaks at 0.4 s.
-# docs/model.md §4.4; ./fwuav simulate SCENARIO --wind wind/gust_side_0.5
+# docs/model.md §4.4, docs/wind.md; ./fwuav demo --wind wind/gust_side_0.5 --periods 12 (a flight past 0.5 s)
 gusts:
   - amplitude_mps: 0.5
     direction: [0.0, 1.0, 0.0]
