@@ -11,7 +11,7 @@ import pytest
 
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.scenario import load_scenario, load_wind, with_wind
-from fwuav_sim.studies.family import held_orbit_file
+from fwuav_sim.studies.family import held_orbit, held_orbit_file
 
 from fwuav_mpc.control.controller import ControlSetup
 from fwuav_mpc.control.perturbation import perturbed_state
@@ -31,7 +31,8 @@ def test_run_r_flies_the_wind_of_its_block_of_scales_and_records_it():
         row = C.fly_run((cfg, run_id))
         wind = WINDS[(run_id // 2) % 3]
         assert row["wind"] == (wind or "calm") and row["scale"] == (0.25, 0.5)[run_id % 2]
-        held = held_orbit_file(load_wind(wind)) if wind else None
+        h = held_orbit(load_wind(wind)) if wind else None  # None too in a wind without a steady x-z part
+        held = held_orbit_file(h) if h else None
         orbit = load_scenario(held or "hover_abdomen")
         d = C.perturbation(cfg.seed, run_id, cfg.block_sizes, row["scale"])
         start = replace(orbit, state0=perturbed_state(orbit.state0, d))

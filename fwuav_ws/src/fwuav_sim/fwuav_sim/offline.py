@@ -11,7 +11,6 @@ from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import Trajectory
 from fwuav_sim.model.simulate import simulate
 from fwuav_sim.outputs import OutputError, check_new_file, check_outputs
-from fwuav_sim.model.wind import wind_at
 from fwuav_sim.scenario import Scenario, ScenarioError, load_scenario, load_wind, with_wind
 
 #: CSV column names of each multi-column quantity.
@@ -45,7 +44,7 @@ def run_scenario(sc: Scenario) -> Trajectory:
     traj = simulate(sc.model, sc.kinematics, sc.state0, sc.periods, sc.substeps_per_period,
                     delta=sc.delta, envelope=sc.envelope, diagnostics=True, wind=sc.wind)
     t = traj.t.reshape(-1)
-    w = wind_at(None if sc.wind is None else (sc.wind,) * t.size, t).reshape(traj.t.shape + (3,))
+    w = (np.zeros((t.size, 3)) if sc.wind is None else sc.wind.velocity(t)).reshape(traj.t.shape + (3,))
     traj.diagnostics["wind"] = np.where((np.arange(t.size).reshape(traj.t.shape) < traj.n_valid[:, None])[..., None],
                                         w, np.nan)
     return traj

@@ -248,9 +248,9 @@ def _controller(cfg: CampaignConfig, wind: str = ""):
         from fwuav_mpc.control.solver import SolverOptions
 
         orbit, setup = plant(cfg.variant)
-        held = held_orbit_file(load_wind(wind), cfg.variant) if wind else None
+        held = held_orbit(load_wind(wind), cfg.variant, compute=False) if wind else None  # make_config checked it
         if held:
-            setup = replace(setup, reference=held)
+            setup = replace(setup, reference=held_orbit_file(held))
             orbit = setup.orbit
         options = {}
         if cfg.controller == "mpc":

@@ -123,7 +123,7 @@ def fly_case(case: WindCase) -> dict:
         return {**_row_head(case), "status": f"no orbit to hold: {exc}", "periods_flown": 0, "errors": [],
                 "position_error_boundaries_m": [], "solve_time_median_s": None, "position_error_end_m": None,
                 "position_error_max_from_half_m": None}
-    setup = ControlSetup(reference=held_orbit_file(wind, "paper", compute=False) if held else REFERENCE["paper"])
+    setup = ControlSetup(reference=held_orbit_file(held) if held else REFERENCE["paper"])
     orbit = setup.orbit
     X_ref = reference_rows(orbit, setup.substeps_per_period)
     if case.kind != "hold":

@@ -23,7 +23,6 @@ from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.model.wind import wind_at
 from fwuav_sim.scenario import ScenarioError, load_scenario, load_wind, reference_of, with_variant, with_wind
 from fwuav_sim.tracking import reference_rows
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
@@ -171,9 +170,8 @@ class SimNode(Node):
 
     def _messages(self, samples, track: Track) -> ros_io.SampleMessages:
         wind = self.session.scenario.wind
-        t = np.asarray(samples.t, dtype=float)
         return ros_io.SampleMessages(samples, self.settings.substeps_per_period, *track[1:], frames=self.frames,
-                                     mu_m=self.mu_m, wind_mps=None if wind is None else wind_at((wind,) * t.size, t))
+                                     mu_m=self.mu_m, wind_mps=None if wind is None else wind.velocity(samples.t))
 
     def _command_publishers(self) -> int:
         return self.count_publishers(self.command_topic)

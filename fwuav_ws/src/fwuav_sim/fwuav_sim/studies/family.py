@@ -144,14 +144,11 @@ def held_orbit(wind: Wind, variant: str = "paper", report=None, compute: bool = 
     return name, held, held_orbit_document(load_scenario(name), name, held)
 
 
-def held_orbit_file(wind: Wind, variant: str = "paper", report=None, compute: bool = True) -> str | None:
-    """held_orbit's document as a file of the orbit cache (held/, named by its content), for a process that
-    needs a reference by name (a campaign's workers); None in a wind without a steady part in the plane."""
+def held_orbit_file(held: tuple[str, tuple, str]) -> str:
+    """The document of a held_orbit result as a file of the orbit cache (held/, named by its content), for a
+    process that needs a reference by name (a campaign's workers, the wind study)."""
     import hashlib
 
-    held = held_orbit(wind, variant, report, compute)
-    if held is None:
-        return None
     out = cache_dir() / "held" / f"held_{hashlib.sha256(held[2].encode()).hexdigest()[:16]}.yaml"
     if not out.is_file():
         out.parent.mkdir(parents=True, exist_ok=True)
