@@ -49,3 +49,4 @@ def test_a_0_5_m_s_headwind_is_held_within_the_floor():
     assert row["position_error_end_m"] <= W.HOLD_FLOOR_M and row["position_error_max_from_half_m"] <= W.HOLD_FLOOR_M
     assert not math.isnan(row["errors"][-1]) and row["errors"][-1] < 0.05
     assert "| head 0.5 m/s (-0.5,0,0) | perturbed | orbit_paper_varying_vx+0.50_vz+0.00 |" in W.tables([row])
+    assert "gust" not in W.tables([row]) and "turbulence" not in W.tables([row])  # no table without rows

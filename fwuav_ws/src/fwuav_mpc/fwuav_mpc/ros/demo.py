@@ -549,9 +549,14 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
         "position_error_max_from_half_m": max((b["position_error_m"] for b in flight.boundaries[periods // 2:]
                                                if b["position_error_m"] is not None), default=None),
     }
+    for key in ("position_error_at_end_m", "position_error_max_from_half_m"):
+        if summary[key] is None:
+            summary[key.removesuffix("_m") + "_reason"] = ("not recorded (the controlled flight did not reach "
+                                                          "these boundaries)" if not path else "a path: see path")
     if wind is not None:
         summary["wind"] = {"plant": as_mapping(wind), "held_orbit": held[0] if held else None,
-                           "start": getattr(args, "wind_start", None) or "perturbed",
+                           "start": ("perturbed" if held and (getattr(args, "wind_start", None) or "perturbed")
+                                     == "perturbed" else "paper"),  # no held orbit: the paper's state itself
                            "told_mps": list(held[1]) if held else None,
                            "reference_file": reference if held else None}
     if path:

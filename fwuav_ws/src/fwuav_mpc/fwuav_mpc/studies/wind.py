@@ -216,7 +216,15 @@ def tables(rows: list[dict]) -> str:
     out += ["", f"| turbulence ({TURBULENCE_PERIODS} periods) | controller | RMS position error [cm] |", "| --- | --- | --- |"]
     for r in sorted((r for r in rows if r["kind"] == "turbulence"), key=key):
         out.append(f"| {r['label']} | {r['controller']} | {cm(r['rms_position_error_m'])} |")
-    return "\n".join(out) + "\n"
+    sections, part = [], []
+    for line in out + [""]:  # a table without rows (a quick study's turbulence) is left out
+        if line:
+            part.append(line)
+        else:
+            if len(part) > 2:
+                sections.append("\n".join(part))
+            part = []
+    return "\n\n".join(sections) + "\n"
 
 
 def figure_gusts(rows: list[dict], path: Path) -> Path | None:
