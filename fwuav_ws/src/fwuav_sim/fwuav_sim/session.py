@@ -266,6 +266,13 @@ class Session:
     def period_start_s(self) -> float:
         return self.period_index * self.T_s
 
+    def schedule(self, knots: np.ndarray | None) -> DeltaSchedule | None:
+        """The Delta schedule (batch 1) that knots (6, n_s+1) [rad] give the current period (None: Delta = 0)."""
+        if knots is None:
+            return None
+        return DeltaSchedule(knots[None], t0_s=self.period_start_s, dt_s=self.T_s / (knots.shape[1] - 1),
+                             sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
+
     def fly_period(self, knots: np.ndarray | None, kinematics: FlappingKinematics | None = None) -> PeriodSamples:
         """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0), on the
         scenario's base kinematics or ``kinematics`` (a path's orbit for this period: it must flap with the
@@ -276,10 +283,7 @@ class Session:
         if kinematics is not None and float(kinematics.T) != float(sc.kinematics.T):
             raise ParameterError(f"kinematics: flap at f = {1.0 / float(kinematics.T):.9g} Hz, the simulator's period "
                                  f"is {float(sc.kinematics.T):.9g} s (f = {1.0 / float(sc.kinematics.T):.9g} Hz)")
-        delta = None
-        if knots is not None:
-            delta = DeltaSchedule(knots[None], t0_s=t0, dt_s=self.T_s / (knots.shape[1] - 1),
-                                  sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
+        delta = self.schedule(knots)
         traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True,
                         wind=sc.wind)
         rows = traj.rows_of(0)

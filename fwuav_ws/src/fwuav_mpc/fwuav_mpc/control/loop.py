@@ -10,6 +10,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from fwuav_sim.estimation.ekf import ominus
+from fwuav_sim.estimation.onboard import Sensing
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 from fwuav_sim.tracking import W_X
@@ -29,6 +31,10 @@ class Flight(NamedTuple):
     boundaries: list[Boundary]
     controller_failed: bool = False  #: the flight stopped because the controller raised (fly's on_error "stop")
     x_m: np.ndarray | None = None  #: (N, 3) position [m, NED] of every substep flown, row p S boundary p
+    #: on estimated state (fly's sensing): (P, 12) the estimate's error (estimate (-) truth: x [m], theta
+    #: [rad, body], x_dot [m/s], Omega [rad/s]) at each boundary a command answered, and its sigmas (P, 12)
+    estimate_error: np.ndarray | None = None
+    estimate_sigma: np.ndarray | None = None
 
 
     @property
@@ -51,7 +57,7 @@ ON_ERROR = ("raise", "stop")
 
 
 def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_error: str = "raise",
-        plan=None) -> Flight:
+        plan=None, sensing: Sensing | None = None) -> Flight:
     """Fly ``periods`` periods from ``initial`` (a scenario or its name; its kinematics are the
     hover kinematics Delta acts on) under ``controller``, whose setup says how the plant runs.
 
@@ -60,7 +66,9 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
     (``controller_failed``, the error in ``status``): a campaign's row, counted like any other.
     plan: a path's Plan (fwuav_sim.path): each period flies its reference orbit's base kinematics and the
     controller is told it (Boundary.reference); the errors are against it. None: every period flies the
-    scenario's kinematics and tracks the setup's orbit."""
+    scenario's kinematics and tracks the setup's orbit.
+    sensing: the controller is told the estimate of the sensors' measurements (docs/sensing.md) instead
+    of the true state; the errors stay against the truth. None: the true state."""
     if on_error not in ON_ERROR:
         raise ValueError(f"on_error: must be one of {', '.join(ON_ERROR)}, got {on_error!r}")
     setup: ControlSetup = controller.setup
@@ -69,11 +77,27 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
     reference = (lambda p: None) if plan is None else plan.at  # noqa: E731
     if plan is not None:
         controller.prepare(plan.orbits())
+    onboard = None if sensing is None else sensing.onboard(setup.orbit.model, session.T_s, setup.substeps_per_period,
+                                                           session.state, setup.orbit.wind)
+    est_err, est_sig = [], []
     first = setup.boundary(0, session.period_start_s, session.state, reference(0))
     errors, commands, compute_s, status, boundaries = [_weighted(first)], [], [], None, []
     x_rows = [session.state.x]  # boundary 0, then rows 1..S of every period
+
+    def done(**kw) -> Flight:
+        extra = {} if onboard is None else {"estimate_error": np.array(est_err).reshape(-1, 12),
+                                            "estimate_sigma": np.array(est_sig).reshape(-1, 12)}
+        return Flight(errors, commands, compute_s, status, kw.pop("boundaries", boundaries),
+                      x_m=np.concatenate(x_rows), **kw, **extra)
+
     for _ in range(periods):
-        boundary = setup.boundary(session.period_index, session.period_start_s, session.state,
+        told = session.state
+        if onboard is not None:
+            estimate = onboard.boundary()
+            told = estimate.state
+            est_err.append(ominus(told, session.state)[0])
+            est_sig.append(estimate.sigma[:12])
+        boundary = setup.boundary(session.period_index, session.period_start_s, told,
                                   reference(session.period_index))
         boundaries.append(boundary)
         t0 = time.perf_counter()
@@ -83,19 +107,24 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
             if on_error == "raise":
                 raise
             status = f"period {session.period_index}: the controller raised {type(exc).__name__}: {exc}"
-            return Flight(errors, commands, compute_s, status, boundaries[:-1], controller_failed=True,
-                          x_m=np.concatenate(x_rows))
+            return done(boundaries=boundaries[:-1], controller_failed=True)
         compute_s.append(time.perf_counter() - t0)
         commands.append(command)
         kinematics = None if boundary.reference is None else setup_for(setup, boundary.reference.orbit).orbit.kinematics
+        kin = scenario.kinematics if kinematics is None else kinematics
+        delta = session.schedule(command.delta)
+        if onboard is not None:
+            onboard.command(kin, delta)
         out = session.fly_period(command.delta, kinematics)
+        if onboard is not None:
+            onboard.flown(out.period_index, out.t, out.state, out.n_valid, scenario.model, kin, delta, scenario.wind)
         x_rows.append(out.state.x[1:out.n_valid])
         if out.status is not None:
             status = f"period {out.period_index}: {out.status}"
             break
         p = session.period_index
         errors.append(_weighted(setup.boundary(p, session.period_start_s, session.state, reference(p))))
-    return Flight(errors, commands, compute_s, status, boundaries, x_m=np.concatenate(x_rows))
+    return done()
 
 
 def _weighted(boundary: Boundary) -> float:
