@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fwuav_sim.estimation import onboard as onboard_module
-from fwuav_sim.estimation.ekf import N_BODY, ominus
+from fwuav_sim.estimation.ekf import N_BODY, EstimatorConfig, ominus
 from fwuav_sim.estimation.onboard import Sensing
 from fwuav_sim.model.sensors import ImuConfig, MocapConfig, SensorConfig
 from fwuav_sim.scenario import load_scenario
@@ -18,9 +18,6 @@ from fwuav_mpc.control.registry import make_controller
 QUIET = SensorConfig(MocapConfig(sigma_x_m=0.0, sigma_theta_rad=0.0),
                      ImuConfig(sigma_gyro_radps=0.0, sigma_accel_mps2=0.0, gyro_bias_radps=(0.0, 0.0, 0.0),
                                accel_bias_mps2=(0.0, 0.0, 0.0), gyro_walk_radps_rts=0.0, accel_walk_mps2_rts=0.0))
-#: a data sheet that says the IMU has no bias: the estimator then carries no bias states' prior error
-NO_BIAS = SensorConfig(imu=ImuConfig(gyro_bias_radps=(0.0, 0.0, 0.0), accel_bias_mps2=(0.0, 0.0, 0.0),
-                                     gyro_walk_radps_rts=0.0, accel_walk_mps2_rts=0.0))
 
 
 @pytest.fixture(scope="module")
@@ -48,17 +45,31 @@ def replay(commands, sensing: Sensing, periods: int):
 
 
 def test_started_on_the_truth_with_noiseless_sensors_the_estimate_stays_the_truth(commands, monkeypatch):
-    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed: truth)
+    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed, b_g, b_a: (truth, b_g, b_a))
     err, _ = replay(commands, Sensing(QUIET, assumed=SensorConfig()), 8)
     assert np.abs(err).max() < 1e-12
 
 
+#: an initial fix far off (2 mm, 0.3 deg, 1 cm/s, 3 deg/s per axis), the biases known (a constant estimated
+#: from noiseless data converges only as 1/t: its prior's weight)
+FAR = EstimatorConfig(prior_x_m=2e-3, prior_theta_rad=5e-3, prior_v_mps=0.01, prior_omega_radps=0.05,
+                      prior_gyro_bias_radps=0.0, prior_accel_bias_mps2=0.0)
+
+
 def test_on_noiseless_sensors_the_estimate_converges_to_the_truth(commands):
-    err, _ = replay(commands, Sensing(QUIET, assumed=NO_BIAS), 20)
+    # the estimator is told its sensors are ten times quieter than Flappy's (they are silent): it weighs
+    # the measurements against its model as it would quiet ones (with Flappy's figures it converges
+    # as its process noise lets it forget the initial fix: 8e-6 after 24 periods, measured)
+    m, i = MocapConfig(), ImuConfig()
+    quiet_sheet = SensorConfig(MocapConfig(sigma_x_m=m.sigma_x_m / 10, sigma_theta_rad=m.sigma_theta_rad / 10),
+                               ImuConfig(sigma_gyro_radps=i.sigma_gyro_radps / 10, sigma_accel_mps2=i.sigma_accel_mps2 / 10,
+                                         gyro_bias_radps=(0.0, 0.0, 0.0), accel_bias_mps2=(0.0, 0.0, 0.0),
+                                         gyro_walk_radps_rts=0.0, accel_walk_mps2_rts=0.0))
+    err, _ = replay(commands, Sensing(QUIET, FAR, assumed=quiet_sheet), 20)
     worst = np.abs(err).max(axis=1)
     assert worst[0] > 1e-2  # the initial fix is off
-    assert worst[-1] < 1e-6
-    assert np.all(worst[-5:] < worst[-10:-5].min())  # still falling
+    assert np.all(worst[10:] < 1e-6)
+    assert worst[-1] < 1e-7 and np.all(worst[-5:] < worst[-10:-5].min())  # and still falling
 
 
 def test_on_noisy_sensors_the_error_lies_within_the_estimators_covariance(commands):
@@ -90,7 +101,7 @@ def test_the_nominals_transition_and_force_jacobian_equal_finite_differences_of_
     from fwuav_sim.model.simulate import simulate
 
     sc = load_scenario("hover_abdomen")
-    nom = fly_nominal(sc.model, sc.kinematics, sc.state0, 0, 0.0, 100, None, None, 1e-6)
+    nom = fly_nominal(sc.model, sc.kinematics, sc.state0, 0, 100, 100, None, None, 1e-6)
     rng = np.random.default_rng(0)
     for group in (slice(3, 6), slice(6, 9), slice(9, 12)):  # attitude, velocity, rate: each alone
         d0 = np.zeros(N_BODY)
@@ -106,11 +117,14 @@ def test_the_nominals_transition_and_force_jacobian_equal_finite_differences_of_
         assert np.median(rel) < 0.01 and np.percentile(rel, 90) < 0.1  # (time derivative of sampled rows)
 
 
-def test_the_accelerometer_bias_is_learned(commands):
+def test_the_accelerometer_bias_is_learned(commands, monkeypatch):
     big = SensorConfig(imu=ImuConfig(accel_bias_mps2=(0.5, 0.5, 0.5)), seed=2)
     sc = load_scenario("paper_initial")
     session = Session(sc, SimSettings())
-    ob = Sensing(big).onboard(sc.model, session.T_s, 100, session.state, None)
+    # an estimator that starts knowing nothing of the accelerometer's bias
+    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed, b_g, b_a: (truth, b_g, 0 * b_a))
+    ob = Sensing(big, EstimatorConfig(prior_accel_bias_mps2=0.5)).onboard(sc.model, session.T_s, 100, session.state,
+                                                                          None)
     first = None
     for knots in commands[:12]:
         e = ob.boundary()

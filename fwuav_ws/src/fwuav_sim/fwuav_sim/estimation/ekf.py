@@ -36,6 +36,8 @@ from fwuav_sim.tracking import rotation_vector
 N_BODY = 12  #: dx, dtheta, dv, dOmega
 N_ERR = 18  #: and b_g, b_a
 _X, _TH, _V, _W, _BG, _BA = (slice(3 * i, 3 * i + 3) for i in range(6))
+#: when the nominal is flown again from the estimate: at every boundary, or also after every motion capture
+RELINEARIZE = ("period", "mean", "mocap")
 _VAR_FLOOR = 1e-24  #: a variance of 0 (a noiseless sensor) as this, so that every innovation is invertible
 
 
@@ -45,22 +47,40 @@ class EstimatorConfig:
 
     accel_noise_mps2_rts, angular_noise_radps2_rts: intensity of the accelerations the model does not
     predict (process noise on x_dot and Omega) [m/s^2/sqrt(s)], [rad/s^2/sqrt(s)];
-    prior_*: sigma of the initial estimate's error per axis (x [m], theta [rad], x_dot [m/s], Omega [rad/s]);
-    the biases' prior is the sensors' bias sigma. fd_step: the perturbation of the finite differences."""
+    prior_*: sigma of the initial estimate's error per axis (x [m], theta [rad], x_dot [m/s], Omega [rad/s],
+    gyro bias [rad/s], accelerometer bias [m/s^2]). Defaults: an estimator that has been running: the body's
+    sigmas it reaches in steady hover (docs/sensing.md), the biases of a second at rest before the flight
+    (the white noise averaged over 1000 samples). fd_step: the perturbation of the finite differences.
+    relinearize: after a motion-capture update, fly the estimate's mean again to the period's end ("mean",
+    one flight; the Jacobians stay the boundary's), the whole nominal with its Jacobians ("mocap", 13
+    flights) or nothing ("period": the error is carried linearly to the next boundary; its growth of
+    ~20x a period outruns the linearization, measured)."""
 
-    accel_noise_mps2_rts: float = 0.05
-    angular_noise_radps2_rts: float = 0.5
-    prior_x_m: float = 1e-4
-    prior_theta_rad: float = 0.005
-    prior_v_mps: float = 0.01
-    prior_omega_radps: float = 0.05
+    accel_noise_mps2_rts: float = 1e-3
+    angular_noise_radps2_rts: float = 1e-2
+    prior_x_m: float = 5e-5
+    prior_theta_rad: float = 1e-3
+    prior_v_mps: float = 1e-3
+    prior_omega_radps: float = 0.01
+    prior_gyro_bias_radps: float = 0.002
+    prior_accel_bias_mps2: float = 0.02
     fd_step: float = 1e-6
+    relinearize: str = "mean"
 
     def __post_init__(self) -> None:
         for name in ("accel_noise_mps2_rts", "angular_noise_radps2_rts", "prior_x_m", "prior_theta_rad",
-                     "prior_v_mps", "prior_omega_radps"):
+                     "prior_v_mps", "prior_omega_radps", "prior_gyro_bias_radps", "prior_accel_bias_mps2"):
             object.__setattr__(self, name, _finite(name, getattr(self, name), 0.0))
         object.__setattr__(self, "fd_step", _finite("fd_step", self.fd_step, 0.0, strict=True))
+        if self.relinearize not in RELINEARIZE:
+            raise ParameterError(f"relinearize: must be one of {', '.join(RELINEARIZE)}, got {self.relinearize!r}")
+
+
+def prior_sigmas(config: EstimatorConfig) -> np.ndarray:
+    """(18,) the initial estimate's sigmas in the order of the error state."""
+    c = config
+    return np.r_[np.full(3, c.prior_x_m), np.full(3, c.prior_theta_rad), np.full(3, c.prior_v_mps),
+                 np.full(3, c.prior_omega_radps), np.full(3, c.prior_gyro_bias_radps), np.full(3, c.prior_accel_bias_mps2)]
 
 
 def oplus(s: BodyState, d: np.ndarray) -> BodyState:
@@ -74,11 +94,12 @@ def ominus(s: BodyState, ref: BodyState) -> np.ndarray:
 
 
 class Nominal(NamedTuple):
-    """One period's nominal: rows (BodyState, batch S + 1) from the boundary k0 = p S; Phi (S, 12, 12) the
-    transition of the body error from row k to k + 1; f_b (S + 1, 3) its specific force [m/s^2, body];
-    H_f (S + 1, 3, 12) the force's Jacobian in the body error."""
+    """A nominal of n substeps from substep k0 (a boundary, or where it was flown again within the
+    period): rows (BodyState, batch n + 1); Phi (n, 12, 12) the transition of the body error from row r to
+    r + 1; f_b (n + 1, 3) its specific force [m/s^2, body]; H_f (n + 1, 3, 12) the force's Jacobian in the
+    body error."""
 
-    period: int
+    k0: int
     rows: BodyState
     Phi: np.ndarray
     f_b: np.ndarray
@@ -94,32 +115,47 @@ def _time_derivative(y: np.ndarray, h: float) -> np.ndarray:
     return d
 
 
-def fly_nominal(model: FlightModel, kin: FlappingKinematics, state0: BodyState, period: int, t0_s: float, S: int,
+def fly_nominal(model: FlightModel, kin: FlappingKinematics, state0: BodyState, k0: int, n: int, S: int,
                 delta: DeltaSchedule | None, wind: Wind | None, eps: float) -> Nominal:
-    """The nominal of one period flown from state0 (batch 1) at t0_s with ``delta`` in ``wind``, its
-    transition matrices by forward differences (12 flights perturbed by eps along each error axis, one
-    batch with the nominal) and its specific force (the model's x_ddot at every row, numpy)."""
-    if S < 3:
-        raise ParameterError(f"substeps_per_period: the estimator needs at least 3, got {S}")
+    """The nominal of n >= 2 substeps (of S a period) flown from state0 (batch 1) at substep k0 with ``delta``
+    in ``wind``, its transition matrices by forward differences (12 flights perturbed by eps along each
+    error axis, one batch with the nominal) and its specific force (the model's x_ddot at every row, numpy)."""
+    if n < 2:
+        raise ParameterError(f"estimator: a nominal needs at least 2 substeps, got {n}")
+    h = float(kin.T) / S
     starts = oplus(BodyState(*(np.repeat(a, N_BODY + 1, 0) for a in state0)),
                    np.vstack([np.zeros(N_BODY), eps * np.eye(N_BODY)]))
     d = None if delta is None else delta.repeat(N_BODY + 1)
-    traj = simulate(model, kin, starts, 1, S, delta=d, t0_s=t0_s, wind=wind)
+    traj = simulate(model, kin, starts, n / S, S, delta=d, t0_s=k0 * h, wind=wind)
     if traj.status[0] is not None:
-        raise ParameterError(f"estimator: the nominal of period {period} left the envelope: {traj.status[0]}")
+        raise ParameterError(f"estimator: the nominal from substep {k0} left the envelope: {traj.status[0]}")
     nom = traj.rows_of(0)
     # columns of Phi(k, 0): the perturbed flights' errors from the nominal at every row, / eps
     cols = np.stack([ominus(traj.rows_of(j), nom) for j in range(1, N_BODY + 1)], axis=-1) / eps  # (S+1, 12, 12)
     Phi = np.linalg.solve(np.swapaxes(cols[:-1], 1, 2), np.swapaxes(cols[1:], 1, 2)).swapaxes(1, 2)
-    red, _ = accelerations(model, kin, traj.t[0], nom, None if delta is None else delta.repeat(S + 1),
-                           winds=batch_winds(wind, S + 1))
+    red, _ = accelerations(model, kin, traj.t[0], nom, None if delta is None else delta.repeat(n + 1),
+                           winds=batch_winds(wind, n + 1))
     f_b = specific_force_b(nom.R, red.x_ddot, model.params.g)
-    h = float(kin.T) / S
     # d x_ddot_k / d error_0 = d/dt of the velocity rows of Phi(k, 0); in the error at row k: times Phi(k, 0)^-1
     dxdd = np.linalg.solve(np.swapaxes(cols, 1, 2), np.swapaxes(_time_derivative(cols[:, _V, :], h), 1, 2)).swapaxes(1, 2)
     H_f = np.einsum("nji,njc->nic", nom.R, dxdd)
     H_f[:, :, _TH] += hat(f_b)
-    return Nominal(period, nom, Phi, f_b, H_f)
+    return Nominal(k0, nom, Phi, f_b, H_f)
+
+
+def refly_mean(model: FlightModel, kin: FlappingKinematics, state: BodyState, nominal: Nominal, k: int, S: int,
+               delta: DeltaSchedule | None, wind: Wind | None) -> Nominal:
+    """``nominal`` from substep k on, its rows flown again from ``state`` (batch 1; one flight, no finite
+    differences): the transition matrices and force Jacobian stay the nominal's, its specific force moves
+    by that Jacobian times the rows' difference (the accelerometer's prediction to first order)."""
+    r = k - nominal.k0
+    n = len(nominal.Phi) - r
+    traj = simulate(model, kin, state, n / S, S, delta=delta, t0_s=k * float(kin.T) / S, wind=wind)
+    if traj.status[0] is not None:
+        raise ParameterError(f"estimator: the nominal from substep {k} left the envelope: {traj.status[0]}")
+    rows = traj.rows_of(0)
+    moved = np.einsum("nij,nj->ni", nominal.H_f[r:], ominus(rows, nominal.rows.index(np.arange(r, r + n + 1))))
+    return Nominal(k, rows, nominal.Phi[r:], nominal.f_b[r:] + moved, nominal.H_f[r:])
 
 
 class Estimate(NamedTuple):
@@ -144,7 +180,8 @@ class Ekf:
     nominal), ``receive(mocap, imu)`` (what the sensors measured in it)."""
 
     def __init__(self, model: FlightModel, T_s: float, S: int, sensors: SensorConfig, config: EstimatorConfig,
-                 mean0: BodyState, wind: Wind | None = None) -> None:
+                 mean0: BodyState, wind: Wind | None = None,
+                 bias0: tuple[np.ndarray, np.ndarray] = (np.zeros(3), np.zeros(3))) -> None:
         sensors.check_timing(T_s / S, T_s)
         self.model, self.T_s, self.S, self.h = model, float(T_s), int(S), float(T_s) / S
         self.sensors, self.config, self.wind = sensors, config, wind
@@ -155,13 +192,14 @@ class Ekf:
         q = np.r_[np.zeros(6), np.full(3, c.accel_noise_mps2_rts), np.full(3, c.angular_noise_radps2_rts),
                   np.full(3, imu.gyro_walk_radps_rts), np.full(3, imu.accel_walk_mps2_rts)] ** 2
         self._Q = np.diag(q * self.h)
-        prior = np.r_[np.full(3, c.prior_x_m), np.full(3, c.prior_theta_rad), np.full(3, c.prior_v_mps),
-                      np.full(3, c.prior_omega_radps), imu.gyro_bias_radps, imu.accel_bias_mps2]
+        prior = prior_sigmas(c)
         self._mean0 = mean0
-        self._nominals: list[Nominal] = []
+        self._segments: list[Nominal] = []  # in the order flown; each period's first one starts at its boundary
+        self._inputs: list[tuple[FlappingKinematics, DeltaSchedule | None]] = []  # per period: what it flies
         self._k = -1  # the committed substep: every measurement at or before it is applied
-        self._chart = 0  # the nominal the error is about
+        self._chart: Nominal | None = None  # the nominal the committed error is about
         self._d = np.zeros(N_ERR)
+        self._d[_BG], self._d[_BA] = bias0
         self._P = np.diag(np.maximum(prior ** 2, _VAR_FLOOR))
         self._mocap: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {}
         self._imu: dict[int, tuple[np.ndarray, np.ndarray]] = {}
@@ -173,7 +211,7 @@ class Ekf:
     def boundary(self) -> Estimate:
         """The estimate at the boundary of the period about to be flown (p S), from every measurement
         delivered by then: the committed filter advanced to t - delay, carried forward by the IMU."""
-        p = len(self._nominals)
+        p = len(self._inputs)
         k_now = p * self.S
         self._boundary_of = p
         if p == 0:
@@ -191,11 +229,13 @@ class Ekf:
 
     def command(self, kin: FlappingKinematics, delta: DeltaSchedule | None) -> None:
         """The period that starts at the last boundary flies ``kin`` with ``delta``: fly its nominal."""
-        p = len(self._nominals)
+        p = len(self._inputs)
         if self._boundary_of != p:
             raise ParameterError("estimator: command() must follow boundary() once per period")
-        self._nominals.append(fly_nominal(self.model, kin, self.last.state, p, self.last.t_s, self.S, delta, self.wind,
-                                          self.config.fd_step))
+        self._inputs.append((kin, delta))
+        self._segments.append(self._fly(self.last.state, p * self.S))
+        if self._chart is None:
+            self._chart = self._segments[0]
 
     def receive(self, mocap: MocapSamples, imu: ImuSamples) -> None:
         """Measurements of the period just flown (applied in time order as they are delivered)."""
@@ -206,36 +246,58 @@ class Ekf:
 
     # -- the filter ------------------------------------------------------------------------------------
 
+    def _fly(self, state: BodyState, k0: int) -> Nominal:
+        """The nominal from ``state`` at substep k0 to the end of its period."""
+        kin, delta = self._inputs[k0 // self.S]
+        n = (k0 // self.S + 1) * self.S - k0
+        return fly_nominal(self.model, kin, state, k0, n, self.S, delta, self.wind, self.config.fd_step)
+
     def _advance(self, k_target: int) -> None:
-        """Apply every measurement up to k_target (all of them are delivered by now) to the committed filter."""
+        """Apply every measurement up to k_target (all of them are delivered by now) to the committed filter;
+        after a motion-capture update, fly the nominal again from the corrected estimate (``relinearize``)."""
         d, P, chart = self._d, self._P, self._chart
         for k in range(self._k + 1, k_target + 1):
             d, P, chart = self._step(d, P, chart, k)
             if k in self._imu:
                 d, P = self._update_imu(d, P, chart, k)
                 del self._imu[k]
+            corrected = False
             for x, R in self._mocap.pop(k, []):
                 d, P = self._update_mocap(d, P, chart, k, x, R)
+                corrected = True
+            if corrected and self.config.relinearize != "period" and (k // self.S + 1) * self.S - k >= 2:
+                state = self._estimate(d, P, chart, k).state
+                if self.config.relinearize == "mocap":
+                    chart = self._fly(state, k)
+                else:
+                    kin, delta = self._inputs[k // self.S]
+                    chart = refly_mean(self.model, kin, state, self._segment(k), k, self.S, delta, self.wind)
+                self._segments.append(chart)
+                d = d.copy()
+                d[:N_BODY] = 0.0
         self._d, self._P, self._chart, self._k = d, P, chart, max(self._k, k_target)
+        first = min(self._k, k_target) // self.S * self.S  # forget the nominals of periods done
+        self._segments = [g for g in self._segments if g.k0 + len(g.Phi) > first or g is chart]
 
-    def _row(self, chart: int, k: int) -> tuple[Nominal, int]:
-        nom = self._nominals[chart]
-        return nom, k - chart * self.S
+    def _segment(self, k_step: int) -> Nominal:
+        """The latest nominal that flies the step from substep k_step to k_step + 1."""
+        for g in reversed(self._segments):
+            if g.k0 <= k_step < g.k0 + len(g.Phi):
+                return g
+        raise ParameterError(f"estimator: no nominal flies substep {k_step} (a period without command())")
 
-    def _step(self, d, P, chart: int, k: int):
+    def _step(self, d, P, chart: Nominal | None, k: int):
         """Propagate (d, P) from substep k - 1 to k (k = 0: the prior, nothing to propagate)."""
         if k == 0:
             return d, P, chart
-        q = (k - 1) // self.S
-        if q != chart:  # entering period q: the error about its nominal
-            old, new = self._nominals[chart], self._nominals[q]
-            X = oplus(old.rows.index(self.S), d[None, :N_BODY])
+        g = self._segment(k - 1)
+        if g is not chart:  # onto another nominal: the same state as an error about it
+            X = oplus(chart.rows.index(k - 1 - chart.k0), d[None, :N_BODY])
             d = d.copy()
-            d[:N_BODY] = ominus(X, new.rows.index(0))[0]
-            chart = q
-        nom, r = self._row(chart, k - 1)
+            d[:N_BODY] = ominus(X, g.rows.index(k - 1 - g.k0))[0]
+            chart = g
         F = np.eye(N_ERR)
-        F[:N_BODY, :N_BODY] = nom.Phi[r]
+        F[:N_BODY, :N_BODY] = g.Phi[k - 1 - g.k0]
         return F @ d, F @ P @ F.T + self._Q, chart
 
     def _update(self, d, P, H: np.ndarray, z: np.ndarray, Rn: np.ndarray):
@@ -245,27 +307,26 @@ class Ekf:
         A = np.eye(N_ERR) - K @ H
         return d + K @ z, A @ P @ A.T + K @ Rn @ K.T
 
-    def _update_imu(self, d, P, chart: int, k: int):
-        nom, r = self._row(chart, k)
+    def _update_imu(self, d, P, chart: Nominal, k: int):
+        r = k - chart.k0
         w, f = self._imu[k]
         H = np.zeros((6, N_ERR))
         H[0:3, _W] = np.eye(3)
         H[0:3, _BG] = np.eye(3)
-        H[3:6, :N_BODY] = nom.H_f[r]
+        H[3:6, :N_BODY] = chart.H_f[r]
         H[3:6, _BA] = np.eye(3)
-        z = np.r_[w - nom.rows.Omega[r], f - nom.f_b[r]] - H @ d
+        z = np.r_[w - chart.rows.Omega[r], f - chart.f_b[r]] - H @ d
         return self._update(d, P, H, z, self._R_imu)
 
-    def _update_mocap(self, d, P, chart: int, k: int, x: np.ndarray, R: np.ndarray):
-        nom, r = self._row(chart, k)
+    def _update_mocap(self, d, P, chart: Nominal, k: int, x: np.ndarray, R: np.ndarray):
+        r = k - chart.k0
         H = np.zeros((6, N_ERR))
         H[0:3, _X] = np.eye(3)
         H[3:6, _TH] = np.eye(3)
-        theta = rotation_vector(R[None], nom.rows.R[r:r + 1])[0]
-        z = np.r_[x - nom.rows.x[r], theta] - H @ d
+        theta = rotation_vector(R[None], chart.rows.R[r:r + 1])[0]
+        z = np.r_[x - chart.rows.x[r], theta] - H @ d
         return self._update(d, P, H, z, self._R_mocap)
 
-    def _estimate(self, d, P, chart: int, k: int) -> Estimate:
-        nom, r = self._row(chart, k)
-        state = oplus(nom.rows.index(r), d[None, :N_BODY])
+    def _estimate(self, d, P, chart: Nominal, k: int) -> Estimate:
+        state = oplus(chart.rows.index(k - chart.k0), d[None, :N_BODY])
         return Estimate(k * self.h, state, d[_BG].copy(), d[_BA].copy(), P)
