@@ -12,6 +12,7 @@ import numpy as np
 
 from fwuav_sim.estimation.ekf import ominus
 from fwuav_sim.estimation.onboard import Sensing
+from fwuav_sim.model.params import ParameterError
 from fwuav_sim.scenario import Scenario, load_scenario
 from fwuav_sim.session import Session, SimSettings
 from fwuav_sim.tracking import W_X
@@ -93,7 +94,11 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
     for _ in range(periods):
         told = session.state
         if onboard is not None:
-            estimate = onboard.boundary()
+            try:
+                estimate = onboard.boundary()
+            except ParameterError as exc:  # its prediction left the envelope: the vehicle is lost to it
+                status = f"period {session.period_index}: the estimator lost the vehicle: {exc}"
+                return done()
             told = estimate.state
             est_err.append(ominus(told, session.state)[0])
             est_sig.append(estimate.sigma[:12])
@@ -114,7 +119,11 @@ def fly(controller, periods: int, initial: str | Scenario = "paper_initial", on_
         kin = scenario.kinematics if kinematics is None else kinematics
         delta = session.schedule(command.delta)
         if onboard is not None:
-            onboard.command(kin, delta)
+            try:
+                onboard.command(kin, delta)
+            except ParameterError as exc:
+                status = f"period {session.period_index}: the estimator lost the vehicle: {exc}"
+                return done()
         out = session.fly_period(command.delta, kinematics)
         if onboard is not None:
             onboard.flown(out.period_index, out.t, out.state, out.n_valid, scenario.model, kin, delta, scenario.wind)

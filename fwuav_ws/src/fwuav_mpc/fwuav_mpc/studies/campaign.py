@@ -27,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fwuav_sim.estimation.onboard import Sensing, rms_by_component
+from fwuav_sim.model.sensors import SensorConfig
 from fwuav_sim.scenario import REFERENCE, ScenarioError, load_wind, with_wind
 from fwuav_sim.path import PathError
 from fwuav_sim.studies.family import held_orbit, held_orbit_file
@@ -84,12 +86,17 @@ class CampaignConfig:
     #: specs; "" still air), from the perturbed orbit held in its steady x-z part (family.held_orbit; the
     #: controller is told that part). ("",): still air only, and the table has no wind column.
     winds: tuple[str, ...] = ("",)
+    #: what the controller is told (docs/sensing.md): "true", the true state; "noisy", the estimate of the
+    #: default sensors (Flappy's figures), run r's noise from sensor_seed(seed, r)
+    sensing: str = "true"
 
     def to_json(self) -> dict:
         d = asdict(self)
         d["block_sizes"], d["scales"], d["winds"] = list(self.block_sizes), list(self.scales), list(self.winds)
         if self.winds == ("",):
             del d["winds"]  # a still-air campaign's config reads as before the axis
+        if self.sensing == "true":
+            del d["sensing"]  # and one on the true state as before sensing
         return d
 
     @staticmethod
@@ -97,6 +104,7 @@ class CampaignConfig:
         d = dict(d)
         d["block_sizes"], d["scales"] = tuple(d["block_sizes"]), tuple(d["scales"])
         d["winds"] = tuple(d.get("winds", ("",)))
+        d.setdefault("sensing", "true")
         d.setdefault("weighting", "paper")  # a campaign written before the weighting was a setting used the paper's
         d.setdefault("mpc_solver", NOT_RECORDED if d["controller"] == "mpc" else "")
         return CampaignConfig(**d)
@@ -171,7 +179,8 @@ def policy_source(controller: str, policy: str | None) -> tuple[str, str]:
 
 def make_config(preset: str, scales=None, periods: int = 12, controller: str = "rt-mpc", variant: str = "paper",
                 seed: int = 0, tolerance: float = 0.05, mpc_iterations: int = 40,
-                weighting: str = WEIGHTINGS[0], policy: str | None = None, winds=None) -> CampaignConfig:
+                weighting: str = WEIGHTINGS[0], policy: str | None = None, winds=None,
+                sensing: str = "true") -> CampaignConfig:
     """A validated config; CampaignError names the first bad setting."""
     if preset not in PRESETS:
         raise CampaignError(f"--preset {preset!r}: unknown (known: {', '.join(PRESETS)})")
@@ -210,10 +219,23 @@ def make_config(preset: str, scales=None, periods: int = 12, controller: str = "
             except PathError as exc:
                 raise CampaignError(f"--wind {w}: {exc}; compute it first (./fwuav demo --wind {w} does, into the "
                                     f"orbit cache)") from None
+    if sensing not in SENSING:
+        raise CampaignError(f"--sensing {sensing!r}: expected one of {', '.join(SENSING)}")
     blocks = MPC_STUDY_BLOCKS if PRESETS[preset].blocks == "mpc-study" else orbit_block_maxima(variant)
     return CampaignConfig(preset, tuple(float(b) for b in blocks), scales, periods, controller, variant, seed,
                           float(tolerance), mpc_iterations, weighting, solver_settings(controller, mpc_iterations),
-                          source, policy, winds)
+                          source, policy, winds, sensing)
+
+
+#: --sensing: the true state, or the estimate of noisy sensors (docs/sensing.md)
+SENSING = ("true", "noisy")
+#: the columns of a campaign on estimated state: the estimate's RMS error over the boundaries a command answered
+ESTIMATE_COLUMNS = ("estimate_rms_x_m", "estimate_rms_theta_rad", "estimate_rms_v_mps", "estimate_rms_omega_radps")
+
+
+def sensor_seed(seed: int, run_id: int) -> int:
+    """The sensors' seed of run ``run_id`` of a campaign of ``seed`` (independent of the perturbation's draws)."""
+    return int(np.random.SeedSequence([seed, run_id, 35]).generate_state(1)[0])
 
 
 # -- one run (on a worker) ------------------------------------------------------------------------------
@@ -290,7 +312,9 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
     scale = cfg.scales[k]
     d = perturbation(cfg.seed, run_id, cfg.block_sizes, scale)
     start = replace(orbit, state0=perturbed_state(orbit.state0, d))
-    flight = fly(controller, cfg.periods, with_wind(start, load_wind(wind)) if wind else start, on_error="stop")
+    sensing = Sensing(SensorConfig(seed=sensor_seed(cfg.seed, run_id))) if cfg.sensing == "noisy" else None
+    flight = fly(controller, cfg.periods, with_wind(start, load_wind(wind)) if wind else start, on_error="stop",
+                 sensing=sensing)
     errors = flight.padded_errors(cfg.periods)
     deltas = [c.delta for c in flight.commands]
     outcome = ("controller_error" if flight.controller_failed else "left_envelope" if flight.status is not None
@@ -308,6 +332,8 @@ def fly_run(item: tuple[CampaignConfig, int]) -> dict:
                 "delta_max_rad": max([0.0] + [float(x.max()) for x in deltas])})
     if cfg.winds != ("",):
         row["wind"] = wind or "calm"
+    if sensing is not None:
+        row.update(zip(ESTIMATE_COLUMNS, (float(v) for v in rms_by_component(flight.estimate_error))))
     return row
 
 
@@ -325,6 +351,8 @@ def schema(cfg: CampaignConfig | None = None):
              ("delta_min_rad", f64), ("delta_max_rad", f64)]
     if cfg is not None and cfg.winds != ("",):
         cols.append(("wind", pa.string()))
+    if cfg is not None and cfg.sensing != "true":
+        cols += [(c, f64) for c in ESTIMATE_COLUMNS]
     meta = {"fwuav.campaign": json.dumps(cfg.to_json(), sort_keys=True)} if cfg else None
     return pa.schema(cols, metadata=meta)
 

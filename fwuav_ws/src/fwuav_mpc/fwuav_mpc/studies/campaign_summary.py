@@ -87,6 +87,9 @@ def summarize(table, bound_from: int = 10) -> dict:
                                for o in OUTCOMES}}
                            for s in sorted(set(scales[winds == w].tolist()))]}
             for w in dict.fromkeys(cols["wind"])]
+    if "estimate_rms_x_m" in cols:  # on estimated state (docs/sensing.md): the estimate's RMS errors, median over runs
+        extra["estimate_rms_median"] = {c: finite(np.nanmedian(np.array(cols[c], dtype=float))) if n else None
+                                        for c in cols if c.startswith("estimate_rms_")}
     return {"runs": n, "periods": periods, "campaign": json.loads(meta) if meta else None,
             "fraction": {o: float(np.mean(outcome == o)) if n else None for o in OUTCOMES},
             "controller_errors": int(np.sum(outcome == "controller_error")),

@@ -45,6 +45,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the wind axis: run r flies in the ((r // len(scales)) mod N)-th of these (VX,VY,VZ [m/s, NED], a "
                              "wind file, or calm), from the perturbed orbit held in its steady x-z part (docs/wind.md); "
                              "default: still air")
+    parser.add_argument("--sensing", default="true", choices=("true", "noisy"),
+                        help="what the controller is told: true (default), the true state; noisy, the estimator's state from "
+                             "motion capture and an IMU with Flappy's figures, run r's noise seeded by (seed, r) "
+                             "(docs/sensing.md; the table gains the estimate's RMS errors)")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask scheduler, tcp://HOST:PORT")
@@ -65,7 +69,7 @@ def main(args: argparse.Namespace) -> int:
         if args.scheduler is not None:
             check_address(args.scheduler)
         cfg = make_config(args.preset, args.scales, args.periods, args.controller, args.variant, args.seed,
-                          args.tolerance, args.mpc_iterations, args.weighting, args.policy, args.wind)
+                          args.tolerance, args.mpc_iterations, args.weighting, args.policy, args.wind, args.sensing)
         out = Path(args.output).resolve()
         check_dir(out, cfg)
         check_controller(cfg)

@@ -265,7 +265,8 @@ class Ekf:
             for x, R in self._mocap.pop(k, []):
                 d, P = self._update_mocap(d, P, chart, k, x, R)
                 corrected = True
-            if corrected and self.config.relinearize != "period" and (k // self.S + 1) * self.S - k >= 2:
+            if (corrected and self.config.relinearize != "period" and k // self.S < len(self._inputs)
+                    and (k // self.S + 1) * self.S - k >= 2):  # (at a boundary: the next period's own nominal)
                 state = self._estimate(d, P, chart, k).state
                 if self.config.relinearize == "mocap":
                     chart = self._fly(state, k)

@@ -35,6 +35,15 @@ def initial_fix(truth: BodyState, config: EstimatorConfig, seed: int, b_g: np.nd
     return oplus(truth, draw[None, :N_BODY]), b_g + draw[12:15], b_a + draw[15:18]
 
 
+def rms_by_component(error: np.ndarray) -> np.ndarray:
+    """(4,) the RMS over samples of |x|, |theta|, |x_dot|, |Omega| of body errors (n, 12) (estimate (-) truth):
+    [m], [rad], [m/s], [rad/s]; NaN without a sample."""
+    e = np.asarray(error, dtype=float).reshape(-1, N_BODY)
+    if len(e) == 0:
+        return np.full(4, np.nan)
+    return np.sqrt(np.mean(np.sum(e.reshape(-1, 4, 3) ** 2, axis=2), axis=0))
+
+
 @dataclass(frozen=True)
 class Sensing:
     """What ``--sensing noisy`` flies on: the sensors, the estimator's tuning, and the sensors the
