@@ -86,7 +86,7 @@ VERBS = (
     "fwuav_sim.verb.sensitivity",
     "fwuav_sim.verb.abdomen_study", "fwuav_sim.verb.simulate", "fwuav_sim.verb.sim", "fwuav_sim.verb.record",
     "fwuav_sim.verb.replay", "fwuav_sim.verb.plot", "fwuav_mpc.verb.bench", "fwuav_mpc.verb.campaign",
-    "fwuav_mpc.verb.campaign_plot", "fwuav_mpc.verb.fig4_replay", "fwuav_mpc.verb.train", "fwuav_mpc.verb.wind",
+    "fwuav_mpc.verb.campaign_plot", "fwuav_mpc.verb.fig4_replay", "fwuav_mpc.verb.train", "fwuav_mpc.verb.wind", "fwuav_mpc.verb.sensing",
 )
 # Before the workspace is built (--help, usage errors) the verbs are read from the sources; a verb
 # module imports only the standard library at its top.
