@@ -45,15 +45,14 @@ def replay(commands, sensing: Sensing, periods: int):
 
 
 def test_started_on_the_truth_with_noiseless_sensors_the_estimate_stays_the_truth(commands, monkeypatch):
-    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed, b_g, b_a: (truth, b_g, b_a))
+    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed: truth)
     err, _ = replay(commands, Sensing(QUIET, assumed=SensorConfig()), 8)
     assert np.abs(err).max() < 1e-12
 
 
 #: an initial fix far off (2 mm, 0.3 deg, 1 cm/s, 3 deg/s per axis), the biases known (a constant estimated
 #: from noiseless data converges only as 1/t: its prior's weight)
-FAR = EstimatorConfig(prior_x_m=2e-3, prior_theta_rad=5e-3, prior_v_mps=0.01, prior_omega_radps=0.05,
-                      prior_gyro_bias_radps=0.0, prior_accel_bias_mps2=0.0)
+FAR = EstimatorConfig(prior_x_m=2e-3, prior_theta_rad=5e-3, prior_v_mps=0.01, prior_omega_radps=0.05)
 
 
 def test_on_noiseless_sensors_the_estimate_converges_to_the_truth(commands):
@@ -117,14 +116,11 @@ def test_the_nominals_transition_and_force_jacobian_equal_finite_differences_of_
         assert np.median(rel) < 0.01 and np.percentile(rel, 90) < 0.1  # (time derivative of sampled rows)
 
 
-def test_the_accelerometer_bias_is_learned(commands, monkeypatch):
+def test_the_accelerometer_bias_is_learned(commands):
     big = SensorConfig(imu=ImuConfig(accel_bias_mps2=(0.5, 0.5, 0.5)), seed=2)
     sc = load_scenario("paper_initial")
     session = Session(sc, SimSettings())
-    # an estimator that starts knowing nothing of the accelerometer's bias
-    monkeypatch.setattr(onboard_module, "initial_fix", lambda truth, config, seed, b_g, b_a: (truth, b_g, 0 * b_a))
-    ob = Sensing(big, EstimatorConfig(prior_accel_bias_mps2=0.5)).onboard(sc.model, session.T_s, 100, session.state,
-                                                                          None)
+    ob = Sensing(big).onboard(sc.model, session.T_s, 100, session.state, None)
     first = None
     for knots in commands[:12]:
         e = ob.boundary()

@@ -47,10 +47,9 @@ class EstimatorConfig:
 
     accel_noise_mps2_rts, angular_noise_radps2_rts: intensity of the accelerations the model does not
     predict (process noise on x_dot and Omega) [m/s^2/sqrt(s)], [rad/s^2/sqrt(s)];
-    prior_*: sigma of the initial estimate's error per axis (x [m], theta [rad], x_dot [m/s], Omega [rad/s],
-    gyro bias [rad/s], accelerometer bias [m/s^2]). Defaults: an estimator that has been running: the body's
-    sigmas it reaches in steady hover (docs/sensing.md), the biases of a second at rest before the flight
-    (the white noise averaged over 1000 samples). fd_step: the perturbation of the finite differences.
+    prior_*: sigma of the initial estimate's error per axis (x [m], theta [rad], x_dot [m/s], Omega [rad/s]);
+    defaults: the sigmas the estimator reaches in steady hover (docs/sensing.md). The biases start at 0 with
+    the data sheet's sigmas (SensorConfig: they are learned in flight). fd_step: the perturbation of the finite differences.
     relinearize: after a motion-capture update, fly the estimate's mean again to the period's end ("mean",
     one flight; the Jacobians stay the boundary's), the whole nominal with its Jacobians ("mocap", 13
     flights) or nothing ("period": the error is carried linearly to the next boundary; its growth of
@@ -62,25 +61,24 @@ class EstimatorConfig:
     prior_theta_rad: float = 1e-3
     prior_v_mps: float = 1e-3
     prior_omega_radps: float = 0.01
-    prior_gyro_bias_radps: float = 0.002
-    prior_accel_bias_mps2: float = 0.02
     fd_step: float = 1e-6
     relinearize: str = "mean"
 
     def __post_init__(self) -> None:
         for name in ("accel_noise_mps2_rts", "angular_noise_radps2_rts", "prior_x_m", "prior_theta_rad",
-                     "prior_v_mps", "prior_omega_radps", "prior_gyro_bias_radps", "prior_accel_bias_mps2"):
+                     "prior_v_mps", "prior_omega_radps"):
             object.__setattr__(self, name, _finite(name, getattr(self, name), 0.0))
         object.__setattr__(self, "fd_step", _finite("fd_step", self.fd_step, 0.0, strict=True))
         if self.relinearize not in RELINEARIZE:
             raise ParameterError(f"relinearize: must be one of {', '.join(RELINEARIZE)}, got {self.relinearize!r}")
 
 
-def prior_sigmas(config: EstimatorConfig) -> np.ndarray:
-    """(18,) the initial estimate's sigmas in the order of the error state."""
+def prior_sigmas(config: EstimatorConfig, sensors: SensorConfig) -> np.ndarray:
+    """(18,) the initial estimate's sigmas in the order of the error state: the body's from ``config``, the
+    biases' from the data sheet ``sensors``."""
     c = config
     return np.r_[np.full(3, c.prior_x_m), np.full(3, c.prior_theta_rad), np.full(3, c.prior_v_mps),
-                 np.full(3, c.prior_omega_radps), np.full(3, c.prior_gyro_bias_radps), np.full(3, c.prior_accel_bias_mps2)]
+                 np.full(3, c.prior_omega_radps), sensors.imu.gyro_bias_radps, sensors.imu.accel_bias_mps2]
 
 
 def oplus(s: BodyState, d: np.ndarray) -> BodyState:
@@ -192,7 +190,7 @@ class Ekf:
         q = np.r_[np.zeros(6), np.full(3, c.accel_noise_mps2_rts), np.full(3, c.angular_noise_radps2_rts),
                   np.full(3, imu.gyro_walk_radps_rts), np.full(3, imu.accel_walk_mps2_rts)] ** 2
         self._Q = np.diag(q * self.h)
-        prior = prior_sigmas(c)
+        prior = prior_sigmas(c, sensors)
         self._mean0 = mean0
         self._segments: list[Nominal] = []  # in the order flown; each period's first one starts at its boundary
         self._inputs: list[tuple[FlappingKinematics, DeltaSchedule | None]] = []  # per period: what it flies

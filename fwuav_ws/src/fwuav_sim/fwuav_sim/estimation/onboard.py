@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fwuav_sim.estimation.ekf import N_BODY, N_ERR, EstimatorConfig, Estimate, Ekf, oplus, prior_sigmas
+from fwuav_sim.estimation.ekf import N_BODY, EstimatorConfig, Estimate, Ekf, oplus, prior_sigmas
 from fwuav_sim.model.kinematics import DeltaSchedule, FlappingKinematics
 from fwuav_sim.model.sensors import ImuSamples, MocapSamples, SensorConfig, Sensors, specific_force_b
 from fwuav_sim.model.simulate import accelerations
@@ -28,11 +28,12 @@ def true_specific_force(model: FlightModel, kin: FlappingKinematics, t_s: np.nda
     return specific_force_b(rows.R, red.x_ddot, model.params.g)
 
 
-def initial_fix(truth: BodyState, config: EstimatorConfig, seed: int, b_g: np.ndarray, b_a: np.ndarray):
-    """The estimator's first estimate: (state, b_g, b_a) the true initial state (+) and the sensors' true
-    biases + a draw of its prior (EstimatorConfig.prior_*), from the stream SeedSequence([seed, 3])."""
-    draw = np.random.default_rng([seed, 3]).standard_normal(N_ERR) * prior_sigmas(config)
-    return oplus(truth, draw[None, :N_BODY]), b_g + draw[12:15], b_a + draw[15:18]
+def initial_fix(truth: BodyState, config: EstimatorConfig, seed: int) -> BodyState:
+    """The estimator's first estimate of the body: the true initial state (+) a draw of its prior
+    (EstimatorConfig.prior_*) from the stream SeedSequence([seed, 3]) (the vehicle seen on the stand). The
+    biases start at 0 (Ekf)."""
+    draw = np.random.default_rng([seed, 3]).standard_normal(N_BODY) * prior_sigmas(config, SensorConfig())[:N_BODY]
+    return oplus(truth, draw[None])
 
 
 def rms_by_component(error: np.ndarray) -> np.ndarray:
@@ -66,8 +67,7 @@ class Onboard:
                  truth0: BodyState, wind: Wind | None = None, assumed: SensorConfig | None = None) -> None:
         self.sensors = Sensors(sensors, T_s / S, T_s)
         self.S = S
-        state0, b_g, b_a = initial_fix(truth0, config, sensors.seed, self.sensors.b_g, self.sensors.b_a)
-        self.ekf = Ekf(model, T_s, S, assumed or sensors, config, state0, wind, (b_g, b_a))
+        self.ekf = Ekf(model, T_s, S, assumed or sensors, config, initial_fix(truth0, config, sensors.seed), wind)
         self.mocap: list[MocapSamples] = []
         self.imu: list[ImuSamples] = []
 
