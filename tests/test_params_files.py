@@ -15,7 +15,7 @@ from processes import Proc
 
 from fwuav_mpc.ros import controller_node, mpc_node
 from fwuav_sim.bag import BagReader, decoded
-from fwuav_sim.ros import record_node, replay_node, sim_node
+from fwuav_sim.ros import estimator_node, record_node, replay_node, sim_node
 from fwuav_sim.ros.launch import ros_argv
 
 HELPERS = Path(__file__).resolve().parent / "helpers"
@@ -25,6 +25,7 @@ NODES = {
     "sim_node": ("fwuav_sim", "fwuav_sim.ros.sim_node", sim_node.PARAMS, "fwuav_sim"),
     "record_node": ("fwuav_sim", "fwuav_sim.ros.record_node", record_node.PARAMS, "fwuav_recorder"),
     "replay_node": ("fwuav_sim", "fwuav_sim.ros.replay_node", replay_node.PARAMS, "fwuav_replay"),
+    "estimator_node": ("fwuav_sim", "fwuav_sim.ros.estimator_node", estimator_node.PARAMS, "fwuav_estimator"),
     "mpc_node": ("fwuav_mpc", "fwuav_mpc.ros.mpc_node", mpc_node.PARAMS, "fwuav_mpc"),
     "controller_node": ("fwuav_mpc", "fwuav_mpc.ros.controller_node", controller_node.PARAMS, "fwuav_controller"),
 }
@@ -62,7 +63,8 @@ def test_shipped_params_file_has_every_parameter_at_its_default_with_a_comment(e
 
 #: How a row of the executable's parameter table in docs/nodes.md begins (mpc_node: a list in its
 #: paragraph of docs/mpc.md).
-DOC_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "mpc_node": None,
+DOC_ROWS = {"sim_node": "| ", "record_node": "| record | ", "replay_node": "| replay | ", "estimator_node": "| estimator | ",
+            "mpc_node": None,
             "controller_node": None}
 DOCS = SRC.parent.parent / "docs"
 NODES_DOC = (DOCS / "nodes.md").read_text()

@@ -30,5 +30,6 @@ setup(
         "sim_node = fwuav_sim.ros.sim_node:main",
         "record_node = fwuav_sim.ros.record_node:main",
         "replay_node = fwuav_sim.ros.replay_node:main",
+        "estimator_node = fwuav_sim.ros.estimator_node:main",
     ]},
 )

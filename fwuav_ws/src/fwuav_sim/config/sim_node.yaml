@@ -47,3 +47,7 @@ fwuav_sim:
     frame_prefix: auto
     # publish /clock (simulation time); false for all but one simulator of a graph (true or false)
     publish_clock: true
+    # the sensors on fwuav/mocap/pose and fwuav/imu: flappy (Flappy's figures) or a sensors YAML file; empty: the scenario's sensors: (none: no sensor topics); docs/sensing.md (a string)
+    sensors: ""
+    # seed of the sensors' noise; -1: the sensors' own seed: (an integer in [-1, 2147483647])
+    sensor_seed: -1

@@ -15,6 +15,11 @@ Layout (every key is checked; unknown keys are refused)::
                    turbulence: {sigma_mps: [3], length_m: [3], speed_mps: 1, heading_rad: 0, seed: 0,
                                 n_modes: 256}}   # optional, every part optional: the air's velocity
                                                  # (model/wind.py, docs/model.md §4.4); none: still air
+    sensors:      {mocap: {rate_hz, sigma_x_m, sigma_theta_rad, delay_s},
+                   imu: {rate_hz, sigma_gyro_radps, sigma_accel_mps2, gyro_bias_radps: [3], accel_bias_mps2: [3],
+                         gyro_walk_radps_rts, accel_walk_mps2_rts}, seed: 0}   # optional, every part optional:
+                                                 # the simulator's sensors (model/sensors.py, docs/sensing.md);
+                                                 # none: no sensors
     mean_velocity: [3]   # optional, m/s NED: an orbit's displacement per period over T (0: hover;
                          # written by ./fwuav orbit: x(t + T) = x(t) + v T on the orbit, docs/maneuvers.md)
     orbit:        {J, residuals, solver, ...}   # optional: written by ./fwuav hover and ./fwuav orbit, not read
@@ -33,6 +38,7 @@ from fwuav_sim.model.lie import axis_rotation, project_to_so3, rotation_error
 from fwuav_sim.model.limits import MAX_PERIODS, MAX_SUBSTEPS_PER_PERIOD
 from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.state import BodyState, Envelope, FlightModel, make_model
+from fwuav_sim.model.sensors import ImuConfig, MocapConfig, SensorConfig
 from fwuav_sim.model.wind import Gust, Turbulence, Wind, as_mapping
 
 SCENARIO_DIR = Path(__file__).resolve().parent.parent / "scenarios"
@@ -61,6 +67,7 @@ class Scenario:
     delta_rates: str = DELTA_RATES[0]  #: whether the joint motion carries dDelta/dt (docs/model.md §3.3)
     mean_velocity: tuple = (0.0, 0.0, 0.0)  #: m/s, NED: an orbit's displacement per period / T (0: hover)
     wind: Wind | None = None  #: the air's velocity the plant flies in (None: still air)
+    sensors: SensorConfig | None = None  #: the simulator's sensors (None: none; docs/sensing.md)
 
     @property
     def displacement_m(self) -> np.ndarray:
@@ -148,6 +155,43 @@ def parse_wind(value: Any, path: str = "wind") -> Wind:
     turbulence = (_kind(Turbulence, data["turbulence"], f"{path}.turbulence", {"sigma_mps", "length_m"})
                   if "turbulence" in data else None)
     return Wind(steady, gusts, turbulence)
+
+
+def parse_sensors(value: Any, path: str = "sensors") -> SensorConfig:
+    """A SensorConfig from its mapping (a scenario's ``sensors:``, a sensors file): ScenarioError naming the key."""
+    data = _mapping(value, path, set(), {"mocap", "imu", "seed"})
+    mocap = _kind(MocapConfig, data.get("mocap", {}), f"{path}.mocap", set())
+    imu = _kind(ImuConfig, data.get("imu", {}), f"{path}.imu", {"gyro_bias_radps", "accel_bias_mps2"})
+    seed = data.get("seed", 0)
+    if isinstance(seed, bool) or not isinstance(seed, int):
+        raise ScenarioError(f"{path}.seed: expected an integer >= 0, got {seed!r}")
+    try:
+        return SensorConfig(mocap, imu, seed)
+    except ParameterError as exc:
+        raise ScenarioError(f"{path}.{exc}") from None
+
+
+#: --sensors / the nodes' ``sensors``: Flappy's figures (the defaults of model/sensors.py)
+FLAPPY = "flappy"
+
+
+def load_sensors(spec: str) -> SensorConfig:
+    """The sensors of a command-line or parameter ``spec``: 'flappy' (Flappy's figures, SensorConfig()) or a
+    YAML file of a sensors mapping (as a scenario's ``sensors:``), by path."""
+    if spec == FLAPPY:
+        return SensorConfig()
+    path = Path(spec)
+    if not path.exists():
+        raise ScenarioError(f"sensors: {spec!r} is neither {FLAPPY} nor a sensors file") from None
+    try:
+        text = read_text(path)
+    except ScenarioError as exc:
+        raise ScenarioError(f"sensors: {exc}") from None
+    try:
+        doc = yamlfile.load(text, str(path))
+    except yamlfile.YamlFileError as exc:
+        raise ScenarioError(f"sensors: {exc}") from None
+    return parse_sensors(doc, f"sensors[{path.name}]")
 
 
 def load_wind(spec: str) -> Wind:
@@ -288,7 +332,7 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
     except yamlfile.YamlFileError as exc:
         raise ScenarioError(str(exc)) from None
     doc = _mapping(doc, source, {"kinematics", "initial_state", "simulation"},
-                   {"model", "delta", "orbit", "mean_velocity", "wind"})
+                   {"model", "delta", "orbit", "mean_velocity", "wind", "sensors"})
     if "orbit" in doc and not isinstance(doc["orbit"], dict):
         raise ScenarioError("orbit: expected a mapping (the hover optimizer's record; not used by simulations)")
 
@@ -331,8 +375,14 @@ def parse_scenario(text: str, source: str = "scenario", file: str | None = None)
     delta = _delta(doc["delta"], "delta", 1.0 / kin.f, delta_rates) if "delta" in doc else None
     mean_velocity = tuple(float(v) for v in _vector(doc.get("mean_velocity", [0.0, 0.0, 0.0]), "mean_velocity", (3,)))
     wind = parse_wind(doc["wind"]) if "wind" in doc else None
+    sensors = parse_sensors(doc["sensors"]) if "sensors" in doc else None
+    if sensors is not None:
+        try:
+            sensors.check_timing(float(kin.T) / substeps, float(kin.T))
+        except ParameterError as exc:
+            raise ScenarioError(f"sensors.{exc}") from None
     return Scenario(model, kin, state0, periods, substeps, envelope, delta, text, delta_rates, mean_velocity,
-                    None if wind is None or wind.calm else wind)
+                    None if wind is None or wind.calm else wind, sensors)
 
 
 def with_variant(scenario: Scenario, variant: str) -> Scenario:

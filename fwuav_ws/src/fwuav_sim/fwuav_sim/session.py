@@ -254,6 +254,7 @@ class Session:
         self.T_s = float(scenario.kinematics.T)
         self.state = scenario.state0
         self.period_index = 0
+        self._flown: dict[int, DeltaSchedule | None] = {}
 
     def warm_up(self) -> None:
         """Load the compiled kernel (numba cache) with a throw-away step, so that the first period
@@ -273,6 +274,10 @@ class Session:
         return DeltaSchedule(knots[None], t0_s=self.period_start_s, dt_s=self.T_s / (knots.shape[1] - 1),
                              sixth=self.settings.sixth_control, rates=self.settings.delta_rates)
 
+    def schedule_of_period(self, period: int) -> DeltaSchedule | None:
+        """The Delta schedule the last flown period (``period``) flew (None: Delta = 0)."""
+        return self._flown.get(period)
+
     def fly_period(self, knots: np.ndarray | None, kinematics: FlappingKinematics | None = None) -> PeriodSamples:
         """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0), on the
         scenario's base kinematics or ``kinematics`` (a path's orbit for this period: it must flap with the
@@ -284,6 +289,7 @@ class Session:
             raise ParameterError(f"kinematics: flap at f = {1.0 / float(kinematics.T):.9g} Hz, the simulator's period "
                                  f"is {float(sc.kinematics.T):.9g} s (f = {1.0 / float(sc.kinematics.T):.9g} Hz)")
         delta = self.schedule(knots)
+        self._flown = {self.period_index: delta}
         traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True,
                         wind=sc.wind)
         rows = traj.rows_of(0)

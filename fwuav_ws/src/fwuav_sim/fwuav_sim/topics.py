@@ -46,6 +46,14 @@ TOPICS: dict[str, Topic] = {
     "tf": Topic("/tf", "tf2_msgs/msg/TFMessage"),  # every vehicle's moving frames (Frames)
     "tf_static": Topic("/tf_static", "tf2_msgs/msg/TFMessage"),  # and its fixed ones
     "wind": Topic("fwuav/wind", "geometry_msgs/msg/Vector3Stamped"),  # the air's velocity [m/s, NED], in wind only
+    # the sensors (docs/sensing.md), with sensors on: the motion capture's pose, stamped at the instant it
+    # measures and published its delay later; the IMU's rate and specific force in the body frame
+    "mocap_pose": Topic("fwuav/mocap/pose", "geometry_msgs/msg/PoseStamped"),
+    "imu": Topic("fwuav/imu", "sensor_msgs/msg/Imu"),
+    # the estimator node's: the estimated state at every period boundary (what a controller remapped onto it
+    # flies on) and as odometry with its covariance
+    "estimate_boundary_state": Topic("fwuav/estimate/boundary_state", "fwuav_msgs/msg/BodyState"),
+    "estimate_odometry": Topic("fwuav/estimate/odometry", "nav_msgs/msg/Odometry"),
 }
 #: The controller node's service for a new path (fwuav_msgs/srv/SetPath, docs/maneuvers.md).
 SET_PATH_SERVICE = "fwuav/set_path"
@@ -108,7 +116,8 @@ QOS.update(command=COMMAND_QOS, controller_status=COMMAND_QOS,
 #: The simulator's streams of one message per substep (the boundary state: per period), each stamped with
 #: its substep's simulation time (header.stamp, the /clock published just before it): the recorder logs
 #: them at that time at the latest (record_node, "log time").
-SUBSTEP_STREAMS = ("body_state", "boundary_state", "odometry", "wing_state", "diagnostics", "tracking_error", "wind")
+SUBSTEP_STREAMS = ("body_state", "boundary_state", "odometry", "wing_state", "diagnostics", "tracking_error", "wind",
+                   "imu")
 #: What the recorder records by default: every topic under these prefixes.
 RECORD_PREFIXES = ["fwuav/", "/clock", "/tf", "/tf_static"]
 

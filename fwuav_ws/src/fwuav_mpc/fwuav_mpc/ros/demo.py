@@ -31,7 +31,8 @@ from fwuav_sim.path import Plan, PathError, floor_failures, load_path, path_repo
 from fwuav_sim.figures import load_series
 from fwuav_sim.foxglove import LAYOUT_FILE, write_layout
 from fwuav_sim.model.wind import Wind, as_mapping
-from fwuav_sim.scenario import REFERENCE, ScenarioError, load_scenario, load_wind, resolve
+from fwuav_sim import topics
+from fwuav_sim.scenario import FLAPPY, REFERENCE, ScenarioError, load_scenario, load_wind, resolve
 from fwuav_sim.studies.family import held_orbit
 from fwuav_sim.topics import topic
 
@@ -104,11 +105,13 @@ def perturbed_like_the_paper(reference: str, variant: str) -> dict:
 
 
 def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_params: dict,
-                    real_time_factor: float = 0.0, reference: str | None = None) -> dict:
+                    real_time_factor: float = 0.0, reference: str | None = None, sensor_seed: int | None = None) -> dict:
     """Recorder, controller node and simulator processes; returns the exit code and log of the
     simulator. ``mpc_params``: the controller node's parameters (``controller``: the MPC by default).
     real_time_factor 0: lock-step; > 0: the simulator runs free at that pace after the first period's
-    command and the controller answers FREE_RUNNING_LEAD periods ahead (docs/model.md §8.3)."""
+    command and the controller answers FREE_RUNNING_LEAD periods ahead (docs/model.md §8.3). sensor_seed: on
+    estimated state (--sensing noisy, lock-step): the simulator's sensors with Flappy's figures and this seed, the
+    estimator node, and the controller's boundary state remapped onto the estimate's (docs/sensing.md)."""
     env = loopback_env(_domain())
     logs = out / "logs"
     logs.mkdir(parents=True)
@@ -123,8 +126,12 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
                                                         "variant": variant, "ahead": free,
                                                         "ahead_periods": FREE_RUNNING_LEAD if free else 1,
                                                         "kernel_threads": 1 if free else 0, **mpc_params},
-                      env, logs / log)
+                      env, logs / log, remaps=None if sensor_seed is None else {
+                          topics.TOPICS["boundary_state"].name: topics.TOPICS["estimate_boundary_state"].name})
     procs = [rec, mpc]
+    if sensor_seed is not None:
+        procs.append(NodeProcess("fwuav_sim.ros.estimator_node", {"seed": sensor_seed, "periods": periods}, env,
+                                 logs / "estimator.log"))
     try:
         rec.wait_for("recording to")
         mpc.wait_for(" ready (")
@@ -134,12 +141,13 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
             "lockstep": not free,
             "real_time_factor": real_time_factor if free else 1.0, "wait_first_command": free, "wait_for_subscribers": 2,
             "wait_for_controller_s": 60.0, "command_timeout_s": budget + 60.0, "on_timeout": "hold",
-            "sixth_control": SIXTH_CONTROL[mpc_params.get("formulation", "paper")]},
+            "sixth_control": SIXTH_CONTROL[mpc_params.get("formulation", "paper")],
+            **({} if sensor_seed is None else {"sensors": FLAPPY, "sensor_seed": sensor_seed})},
             env, logs / "sim.log")
         procs.append(sim)
         shown, progress = 0, None
         tty = sys.stdout.isatty()
-        while sim.running() and not any(ended(p) for p in (rec, mpc)):
+        while sim.running() and not any(ended(p) for p in procs[1:] if p is not sim) and not ended(rec):
             lines = [ln for ln in log_messages(mpc.text()) if ln.startswith("period ")]
             for ln in lines[shown:]:
                 print(("\r" if tty else "") + f"  {ln}", flush=True)
@@ -150,7 +158,7 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
                 print(now, end="\r" if tty else "\n", flush=True)
                 progress = now
             time.sleep(0.25)
-        ended_early = [p for p in (rec, mpc) if ended(p)]  # before stop_all stops them as it should
+        ended_early = [p for p in procs if p is not sim and ended(p)]  # before stop_all stops them as it should
         if ended_early and sim.running():
             why = [f"{p.name} exited with {p.popen.returncode}" for p in ended_early]
             stopped = [p for p in ended_early if p.stopped_by()]
@@ -165,6 +173,27 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
     for ln in mpc_lines[shown:]:
         print(f"  {ln}")
     return {"sim_rc": sim_rc, "sim_log": (logs / "sim.log").read_text()}
+
+
+def estimate_report(bag: Path, sensors: str, seed: int) -> dict:
+    """The estimator's errors against the truth at the boundaries of a demo on estimated state (its bag): RMS per
+    component over the boundaries the estimator published (estimation/onboard.rms_by_component)."""
+    from fwuav_sim.estimation.ekf import ominus
+    from fwuav_sim.estimation.onboard import rms_by_component
+    from fwuav_sim.ros.messages import body_state_from_message
+
+    truth = {m.period_index: body_state_from_message(m) for _, m in decoded(bag, {topic("boundary_state")})}
+    est = {m.period_index: body_state_from_message(m) for _, m in decoded(bag, {topic("estimate_boundary_state")})}
+    common = sorted(set(truth) & set(est))
+    err = np.array([ominus(est[p], truth[p])[0] for p in common]).reshape(-1, 12)
+    rms = rms_by_component(err)
+    return {"sensors": sensors, "sensor_seed": seed, "boundaries": len(common),
+            "estimate_rms": {"x_m": finite(rms[0]), "theta_rad": finite(rms[1]), "x_dot_mps": finite(rms[2]),
+                             "Omega_radps": finite(rms[3])},
+            "estimate_error_by_period": [{"period": p, "x_m": finite(np.linalg.norm(e[0:3])),
+                                          "theta_rad": finite(np.linalg.norm(e[3:6])),
+                                          "x_dot_mps": finite(np.linalg.norm(e[6:9])),
+                                          "Omega_radps": finite(np.linalg.norm(e[9:12]))} for p, e in zip(common, err)]}
 
 
 def ended(node: NodeProcess) -> bool:
@@ -394,6 +423,12 @@ def main(args) -> int:
     if getattr(args, "wind_start", None) is not None and wind_spec is None:
         print("fwuav demo: --wind-start: where a demo in wind starts, for --wind only", file=sys.stderr)
         return 2
+    if getattr(args, "sensing", "true") == "noisy" and float(getattr(args, "real_time_factor", 0.0) or 0.0) > 0:
+        print("fwuav demo: --sensing noisy: lock-step only (without --real-time-factor)", file=sys.stderr)
+        return 2
+    if getattr(args, "sensor_seed", 0) and getattr(args, "sensing", "true") != "noisy":
+        print("fwuav demo: --sensor-seed: the sensors' seed, for --sensing noisy only", file=sys.stderr)
+        return 2
     if wind_spec is not None and (path_file or getattr(args, "reference", None)):
         print(f"fwuav demo: --wind: the demo in wind holds the paper's position on the orbit it picks for the wind "
               f"(without {'--path' if path_file else '--reference'})", file=sys.stderr)
@@ -514,7 +549,9 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     t0 = time.perf_counter()
     scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path), wind,
                              getattr(args, "wind_start", None) or "perturbed")
-    run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference)
+    noisy = getattr(args, "sensing", "true") == "noisy"
+    run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference,
+                          args.sensor_seed if noisy else None)
     if phase is not None:
         phase[0] = "analysing"
     wall = time.perf_counter() - t0
@@ -559,6 +596,8 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                                      == "perturbed" else "paper"),  # no held orbit: the paper's state itself
                            "told_mps": list(held[1]) if held else None,
                            "reference_file": reference if held else None}
+    if noisy:
+        summary["sensing"] = estimate_report(out / "bag", FLAPPY, args.sensor_seed)
     if path:
         summary.update(path_file=path[0], path=followed["segments"],
                        final_position_error_m=followed["final_position_error_m"])
@@ -660,6 +699,13 @@ def print_summary(s: dict) -> None:
                 if s["wind"]["held_orbit"] else "on the hover orbit (not told)")
         print(f"wind {s['wind']['plant']} m/s, {held}: position error at the end {cm(end)}, largest from period "
               f"{s['periods'] // 2} on {cm(most)}")
+    if "sensing" in s:
+        r = s["sensing"]["estimate_rms"]
+        mm = lambda v: "-" if v is None else f"{v * 1e3:.3g}"  # noqa: E731
+        print(f"on estimated state ({s['sensing']['sensors']} sensors, seed {s['sensing']['sensor_seed']}): the "
+              f"estimate's RMS error over {s['sensing']['boundaries']} boundaries: x {mm(r['x_m'])} mm, theta "
+              f"{mm(r['theta_rad'])} mrad, x_dot {mm(r['x_dot_mps'])} mm/s, Omega {mm(r['Omega_radps'])} mrad/s "
+              f"(the errors above are the truth's)")
     if "path" in s:
         print(f"\n{'segment':>7} {'kind':>5} {'target [m]':>22} {'periods':>7} {'error [cm]':>10} {'cross-track [cm]':>16}")
         for i, g in enumerate(s["path"]):

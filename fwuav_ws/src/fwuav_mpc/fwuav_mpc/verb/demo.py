@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import add_wind, ranged
+from fwuav_sim.verb import count, add_wind, ranged
 
 NAME = "demo"
 HELP = "the paper's closed loop: sim + MPC (or --controller) + recorder, figures and a summary"
@@ -90,6 +90,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="with --wind: start from the paper's perturbation of the orbit held in the wind (default: "
                              "the same weighted error as the paper's start, as --reference does) or from the paper's "
                              "initial state itself (a hover trim the wind meets at t = 0; docs/wind.md)")
+    parser.add_argument("--sensing", choices=["true", "noisy"], default="true",
+                        help="what the controller flies on: true (default), the true state; noisy, the estimator node's "
+                             "state from the simulator's motion capture and IMU with Flappy's figures (lock-step; "
+                             "docs/sensing.md); summary.json gets the estimate's RMS errors")
+    parser.add_argument("--sensor-seed", type=count(0, 2**31 - 1), default=0, metavar="N",
+                        help="with --sensing noisy: the seed of the sensors' noise (default 0)")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",
                         help="-o may be the folder of an earlier (or interrupted) demo: its outputs are replaced")

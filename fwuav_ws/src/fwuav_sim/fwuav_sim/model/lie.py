@@ -102,3 +102,15 @@ def quaternion_xyzw(R: np.ndarray) -> np.ndarray:
             q[sel] = np.stack(comps, -1)[sel]
     q *= np.where(q[..., 3:4] < 0.0, -1.0, 1.0)
     return q
+
+
+def rotation_from_quaternion(q_xyzw: np.ndarray) -> np.ndarray:
+    """The rotation matrix of unit quaternions (x, y, z, w) (..., 4) -> (..., 3, 3); inverse of quaternion_xyzw
+    (normalized first)."""
+    q = np.asarray(q_xyzw, dtype=float)
+    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
+    x, y, z, w = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    return np.stack([
+        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
+        np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
+        np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1)], -2)

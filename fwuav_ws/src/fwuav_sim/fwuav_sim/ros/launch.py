@@ -72,9 +72,13 @@ STOPPED_BY = "stopped by "
 class NodeProcess:
     """One node (``python -m module --ros-args -p k:=v ...``), stdout+stderr into ``log``."""
 
-    def __init__(self, module: str, params: dict, env: dict, log: Path, cpus: set[int] | None = None) -> None:
-        """cpus: the CPUs the process (every thread it starts) may run on; None: any."""
+    def __init__(self, module: str, params: dict, env: dict, log: Path, cpus: set[int] | None = None,
+                 remaps: dict[str, str] | None = None) -> None:
+        """cpus: the CPUs the process (every thread it starts) may run on; None: any. remaps: topic remappings
+        (``-r FROM:=TO``)."""
         argv = [sys.executable, "-m", module, *ros_argv(params)]
+        for a, b in (remaps or {}).items():
+            argv += ["-r", f"{a}:={b}"]
         self.log = Path(log)
         self._file = open(self.log, "w")
         pin = (lambda: os.sched_setaffinity(0, cpus)) if cpus else None

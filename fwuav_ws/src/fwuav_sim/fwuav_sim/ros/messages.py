@@ -15,6 +15,7 @@ from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as NavPath
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import Imu
 from std_msgs.msg import ColorRGBA, Header
 from tf2_msgs.msg import TFMessage
 from visualization_msgs.msg import Marker, MarkerArray
@@ -22,7 +23,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from fwuav_sim import topics
 from fwuav_sim.ros import cdr
 from fwuav_sim.geometry import Butterfly, Ellipsoid
-from fwuav_sim.model.lie import quaternion_xyzw
+from fwuav_sim.model.lie import quaternion_xyzw, rotation_from_quaternion
 from fwuav_sim.model.state import BodyState as ModelBodyState
 from fwuav_sim.topics import BODY_FRAME, INERTIAL_FRAME
 from fwuav_sim.tracking import tracking_error
@@ -30,7 +31,8 @@ from fwuav_sim.tracking import tracking_error
 _CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Odometry, "wing_state": WingState, "diagnostics": Diagnostics,
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
             "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath,
-            "tf": TFMessage, "tf_static": TFMessage, "wind": Vector3Stamped}
+            "tf": TFMessage, "tf_static": TFMessage, "wind": Vector3Stamped, "mocap_pose": PoseStamped, "imu": Imu,
+            "estimate_boundary_state": BodyState, "estimate_odometry": Odometry}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -305,3 +307,77 @@ def marker_array(local: Butterfly, frames: topics.Frames) -> MarkerArray:
         m.points = [Point(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in tris.reshape(-1, 3)]
         markers.append(m)
     return MarkerArray(markers=markers)
+
+
+# -- sensors and the estimate (docs/sensing.md) ---------------------------------------------------------------
+
+def _xyz(v) -> np.ndarray:
+    return np.array([v.x, v.y, v.z], dtype=float)
+
+
+def mocap_message(t_s: float, x_m: np.ndarray, R_wb: np.ndarray, frame_id: str) -> PoseStamped:
+    """A motion-capture sample: the body's pose in the NED frame ``frame_id``, stamped at the instant measured."""
+    msg = PoseStamped(header=Header(stamp=stamp(t_s), frame_id=frame_id))
+    msg.pose.position = Point(x=float(x_m[0]), y=float(x_m[1]), z=float(x_m[2]))
+    q = quaternion_xyzw(R_wb)
+    msg.pose.orientation.x, msg.pose.orientation.y, msg.pose.orientation.z, msg.pose.orientation.w = map(float, q)
+    return msg
+
+
+def mocap_from_message(msg: PoseStamped) -> tuple[float, np.ndarray, np.ndarray]:
+    """(t [s], x (3,) [m], R_wb (3, 3)) of a motion-capture sample."""
+    o = msg.pose.orientation
+    t = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+    return t, _xyz(msg.pose.position), rotation_from_quaternion(np.array([o.x, o.y, o.z, o.w]))
+
+
+def imu_message(t_s: float, omega_b: np.ndarray, f_b: np.ndarray, sigma_gyro_radps: float, sigma_accel_mps2: float,
+                frame_id: str) -> Imu:
+    """An IMU sample in the body frame ``frame_id`` (FRD): rate [rad/s], specific force [m/s^2], with their white
+    noise as covariance; no orientation (orientation_covariance[0] = -1, as sensor_msgs/Imu says)."""
+    msg = Imu(header=Header(stamp=stamp(t_s), frame_id=frame_id))
+    msg.angular_velocity = _v3(omega_b)
+    msg.linear_acceleration = _v3(f_b)
+    msg.orientation_covariance[0] = -1.0
+    msg.angular_velocity_covariance = (np.eye(3) * sigma_gyro_radps ** 2).reshape(-1).tolist()
+    msg.linear_acceleration_covariance = (np.eye(3) * sigma_accel_mps2 ** 2).reshape(-1).tolist()
+    return msg
+
+
+def imu_from_message(msg: Imu) -> tuple[float, np.ndarray, np.ndarray]:
+    """(t [s], omega_b (3,) [rad/s], f_b (3,) [m/s^2]) of an IMU sample."""
+    t = msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec
+    return t, _xyz(msg.angular_velocity), _xyz(msg.linear_acceleration)
+
+
+def body_state_message(t_s: float, state: ModelBodyState, period: int, S: int, frame_id: str) -> BodyState:
+    """A fwuav_msgs/BodyState of a boundary state (batch 1) at t_s (what the estimator publishes)."""
+    msg = BodyState(header=Header(stamp=stamp(t_s), frame_id=frame_id), time_s=float(t_s), period_index=int(period),
+                    substep_index=0, substeps_per_period=int(S))
+    msg.position, msg.velocity, msg.angular_velocity = _v3(state.x[0]), _v3(state.x_dot[0]), _v3(state.Omega[0])
+    msg.attitude = np.asarray(state.R[0], dtype=float).T.reshape(-1).tolist()  # column-major
+    msg.energy = float("nan")  # not estimated
+    return msg
+
+
+def estimate_odometry_message(t_s: float, state: ModelBodyState, P: np.ndarray, frame_id: str,
+                              child_frame_id: str) -> Odometry:
+    """nav_msgs/Odometry of an estimate: pose in the NED frame, twist in the body frame (as the simulator's
+    odometry), covariances from the estimator's P (error state x, theta, x_dot, Omega: the twist's linear part
+    is x_dot's covariance rotated into the body frame)."""
+    msg = Odometry(header=Header(stamp=stamp(t_s), frame_id=frame_id), child_frame_id=child_frame_id)
+    R = state.R[0]
+    msg.pose.pose.position = Point(x=float(state.x[0, 0]), y=float(state.x[0, 1]), z=float(state.x[0, 2]))
+    q = quaternion_xyzw(R)
+    o = msg.pose.pose.orientation
+    o.x, o.y, o.z, o.w = map(float, q)
+    msg.twist.twist.linear = _v3(R.T @ state.x_dot[0])
+    msg.twist.twist.angular = _v3(state.Omega[0])
+    pose = np.zeros((6, 6))
+    pose[:3, :3], pose[3:, 3:], pose[:3, 3:], pose[3:, :3] = P[0:3, 0:3], P[3:6, 3:6], P[0:3, 3:6], P[3:6, 0:3]
+    twist = np.zeros((6, 6))
+    twist[:3, :3] = R.T @ P[6:9, 6:9] @ R
+    twist[3:, 3:] = P[9:12, 9:12]
+    msg.pose.covariance = pose.reshape(-1).tolist()
+    msg.twist.covariance = twist.reshape(-1).tolist()
+    return msg

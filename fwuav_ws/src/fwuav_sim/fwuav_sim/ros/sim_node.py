@@ -23,7 +23,10 @@ from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.scenario import ScenarioError, load_scenario, load_wind, reference_of, with_variant, with_wind
+from fwuav_sim.estimation.onboard import true_specific_force
+from fwuav_sim.model.sensors import Sensors
+from fwuav_sim.scenario import (ScenarioError, load_scenario, load_sensors, load_wind, reference_of, with_variant,
+                                with_wind)
 from fwuav_sim.tracking import reference_rows
 from fwuav_sim.session import (RANGES, CommandError, LockStep, Session, Verdict, boundary_samples, check_command,
                                command_slot, contract, settings_from, startup_line)
@@ -59,6 +62,9 @@ PARAMS = [
     Param("frame_prefix", "auto", "prefix of this vehicle's TF frame names (e.g. uav1/); auto: the node's "
           "namespace (/uav1 -> uav1/, none at the root); docs/ros2.md, Frames"),
     Param("publish_clock", True, "publish /clock (simulation time); false for all but one simulator of a graph"),
+    Param("sensors", "", "the sensors on fwuav/mocap/pose and fwuav/imu: flappy (Flappy's figures) or a sensors "
+          "YAML file; empty: the scenario's sensors: (none: no sensor topics); docs/sensing.md"),
+    Param("sensor_seed", -1, "seed of the sensors' noise; -1: the sensors' own seed:", (-1, 2**31 - 1)),
 ]
 class Track(NamedTuple):
     """What a period flies and is measured against: the base kinematics (None: the scenario's), the
@@ -74,7 +80,10 @@ class Track(NamedTuple):
 #: The longest wait at a period's start for a command already on its way [s] (free-running).
 COMMAND_INTAKE_S = 0.002
 NODE_KEYS = ("scenario", "reference", "variant", "wind", "delta_rates", "wait_for_subscribers", "startup_timeout_s",
-             "frame_prefix", "publish_clock")  # resolved here
+             "frame_prefix", "publish_clock", "sensors", "sensor_seed")  # resolved here
+SENSOR_TOPICS = ("mocap_pose", "imu")
+#: the estimator node's topics, and the controller's
+NOT_PUBLISHED = ("command", "controller_status", "path", "estimate_boundary_state", "estimate_odometry")
 
 
 class SimNode(Node):
@@ -92,6 +101,12 @@ class SimNode(Node):
         if values["wind"]:
             scenario = with_wind(scenario, load_wind(values["wind"]))  # its errors start with "wind: "
         self.settings = replace(self.settings, delta_rates=values["delta_rates"] or scenario.delta_rates)
+        sensors = load_sensors(values["sensors"]) if values["sensors"] else scenario.sensors  # errors: "sensors: "
+        if sensors is not None and values["sensor_seed"] >= 0:
+            sensors = replace(sensors, seed=values["sensor_seed"])
+        T_s = float(scenario.kinematics.T)
+        self.sensors = None if sensors is None else Sensors(sensors, T_s / self.settings.substeps_per_period, T_s)
+        self.pending: list[tuple[float, str, object]] = []  # sensor messages to publish at their time
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
         self.frames = topics.vehicle_frames(values["frame_prefix"], self.get_namespace())
@@ -101,7 +116,7 @@ class SimNode(Node):
         self.mu_m = np.asarray(scenario.model.params.mu_i, dtype=float)  # the appendages' joints [m, body]
         self.pub = {name: self.create_publisher(msg_type, topic, ros_io.QOS[name])
                     for name, (topic, msg_type) in ros_io.TOPICS.items()
-                    if name not in ("command", "controller_status", "path")  # the controller's
+                    if name not in NOT_PUBLISHED and (name not in SENSOR_TOPICS or self.sensors is not None)
                     and (name != "clock" or values["publish_clock"]) and (name != "wind" or scenario.wind)}
         topic, msg_type = ros_io.TOPICS["command"]
         self.command_topic = self.resolve_topic_name(topic)
@@ -221,6 +236,38 @@ class SimNode(Node):
         return self._log(verdict), verdict.knots
 
     # -- publishing --------------------------------------------------------------------------
+    def measure(self, samples) -> None:
+        """The sensors' samples of a flown period (rows 1..S, and row 0 in the first period), queued for their
+        delivery: an IMU sample at its instant, a motion-capture sample its delay later (onboard.Onboard.flown
+        measures the same rows)."""
+        if self.sensors is None:
+            return
+        first = 0 if samples.period_index == 0 else 1
+        sel = np.arange(first, samples.n_valid)
+        if sel.size == 0:
+            return
+        sc = self.session.scenario
+        part = samples.state.index(sel)
+        delta = self.session.schedule_of_period(samples.period_index)
+        f_b = true_specific_force(sc.model, self.flown_kinematics, samples.t[sel], part, delta, sc.wind)
+        mocap, imu = self.sensors.measure(samples.period_index * self.settings.substeps_per_period + sel, part.R,
+                                          part.x, part.Omega, f_b)
+        c = self.sensors.config
+        self.pending += [(t_av, "mocap_pose", ros_io.mocap_message(t, x, R, self.frames.ned))
+                         for t, t_av, x, R in zip(mocap.t_s, mocap.available_s, mocap.x_m, mocap.R_wb)]
+        self.pending += [(t, "imu", ros_io.imu_message(t, w, f, c.imu.sigma_gyro_radps, c.imu.sigma_accel_mps2,
+                                                      self.frames.body)) for t, w, f in zip(imu.t_s, imu.omega_b, imu.f_b)]
+        self.pending.sort(key=lambda item: item[0])
+
+    def publish_sensors(self, t_s: float) -> None:
+        """Every queued sensor message due at t_s [s] (a substep's time) or before."""
+        due = 0
+        while due < len(self.pending) and self.pending[due][0] <= t_s + 1e-9 * self.session.T_s:
+            _, key, msg = self.pending[due]
+            self.pub[key].publish(msg)
+            due += 1
+        del self.pending[:due]
+
     def publish_state(self, msgs: ros_io.SampleMessages, row: int, tf: bool = True) -> None:
         """The body's messages of a row (already serialized: SampleMessages); its transform on /tf if ``tf``
         (else publish_joints sends it with the appendages')."""
@@ -265,6 +312,7 @@ class SimNode(Node):
             p = self.session.period_index
             if pace > 0 and p > p_start:  # the boundary at its time, as every other sample
                 self._spin_for(wall0 + (self.session.period_start_s - t_start) / pace - time.monotonic(), stop=stop)
+            self.publish_sensors(self.session.period_start_s)  # the last period's end, before its boundary
             self.publish_state(self._messages(boundary_samples(self.session), self.track), 0)
             self.publish_markers()
             go, knots = self.command_for(p, stop)
@@ -277,7 +325,9 @@ class SimNode(Node):
             ref = self.references.pop(p, None)
             if ref is None and knots is None and self.track.origin_m is not None:
                 ref = self.track  # on a path without this period's command: its reference flies on (Delta = 0)
+            self.flown_kinematics = self.session.scenario.kinematics if ref is None else ref.kinematics
             samples = self.session.fly_period(knots, None if ref is None else ref.kinematics)
+            self.measure(samples)
             track = Track(None, self.X_ref, self.displacement_m, None) if ref is None else ref
             msgs = self._messages(samples, track)
             self.track = track if track.origin_m is None else track._replace(origin_m=track.origin_m + track.displacement_m)
@@ -288,12 +338,14 @@ class SimNode(Node):
                     self._spin_for(wall0 + (samples.t[row] - t_start) / pace - time.monotonic(), stop=stop)
                 self.publish_state(msgs, row, tf=False)
                 self.publish_joints(msgs, row)
+                self.publish_sensors(samples.t[row])
             if samples.status is not None:
                 self.get_logger().error(f"simulation stopped: {samples.status}")
                 self._linger(stop)
                 return 1
         if last is not None and self.session.period_index == last[1].period_index + 1:
             msgs = last[0]
+            self.publish_sensors(self.session.period_start_s)
             self.publish_state(msgs, S, tf=False)  # the final boundary, with the last period's Delta
             self.publish_joints(msgs, S)
         flown, wall = self.session.period_index - p_start, time.monotonic() - wall0
