@@ -281,3 +281,25 @@ def test_wind_demo_holds_its_place_and_records_the_wind(node, wind_demo):
         assert i["error"] is None and i["messages"] > 0, i
     wind = [i for i in items if i["panel"] == "Plot!wind" and i["role"] == "series"]
     assert len(wind) == 3 and [i["sample"] for i in wind] == [-0.5, 0.0, 0.0]
+
+
+# --------------------------------------------------------------------------------------------------
+# A demo on estimated state (docs/sensing.md): the sensors and the estimate in the bag and in the layout
+
+
+def test_a_demo_on_estimated_state_opens_in_foxglove_with_its_sensing_panel(node, tmp_path, ros_env):
+    out = tmp_path / "run"
+    run = subprocess.run([str(ROOT / "fwuav"), "demo", "--sensing", "noisy", "--periods", "2", "-o", str(out)],
+                         env=ros_env, capture_output=True, text=True, timeout=900)
+    # a flown demo (its outcome is the flight's: on Flappy's sensors 2 periods from the paper's state do not
+    # bring the error below its start, docs/sensing.md)
+    assert run.returncode in (0, 1) and "outcome: " in run.stdout, run.stdout + run.stderr
+    result = foxglove_check(node, out / "bag", out / LAYOUT_FILE)
+    sensing = {"/fwuav/imu", "/fwuav/mocap/pose", "/fwuav/estimate/boundary_state", "/fwuav/estimate/odometry"}
+    assert_opens_in_foxglove(result, out / "bag", CLOSED_LOOP | sensing)
+    items = result["layout"]
+    assert "Plot!sensing" in {i["panel"] for i in items}
+    for i in items:
+        assert i["error"] is None and i["messages"] > 0, i
+    series = [i for i in items if i["panel"] == "Plot!sensing" and i["role"] == "series"]
+    assert len(series) == 3 and all(isinstance(i["sample"], float) for i in series)

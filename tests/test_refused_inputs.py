@@ -117,6 +117,24 @@ SCENARIO.update({  # wind (docs/model.md §4.4): in the scenario, on the command
     "wind_nan_node": (lambda t: node(SIM, "-p", "wind:=0,nan,0"), r"wind: every component must be finite", []),
 })
 
+SCENARIO.update({  # sensors (docs/sensing.md): in the scenario, as node parameters, on the command line
+    "sensors_negative_noise": (lambda t: fwuav("simulate", scenario(t, "sn", lambda d: d.update(
+        sensors={"imu": {"sigma_gyro_radps": -0.1}})), "-o", t / "out.npz"),
+        r"invalid scenario: sensors\.imu\.sigma_gyro_radps: must be a finite number >= 0, got -0\.1$", ["out.npz"]),
+    "sensors_delay_beyond_a_period": (lambda t: fwuav("simulate", scenario(t, "sd", lambda d: d.update(
+        sensors={"mocap": {"delay_s": 0.1}})), "-o", t / "out.npz"),
+        r"invalid scenario: sensors\.mocap\.delay_s: must be shorter than a period \(0\.0850518 s\), got 0\.1$",
+        ["out.npz"]),
+    "sensors_rate_above_the_substep_rate": (lambda t: fwuav("simulate", scenario(t, "sr", lambda d: d.update(
+        sensors={"imu": {"rate_hz": 5000}})), "-o", t / "out.npz"),
+        r"invalid scenario: sensors\.imu\.rate_hz: must be at most the substep rate 1175\.75 Hz "
+        r"\(T / substeps_per_period\), got 5000$", ["out.npz"]),
+    "sensors_file_missing_node": (lambda t: node(SIM, "-p", "sensors:=/no/such.yaml"),
+                                  r"sensors: '/no/such\.yaml' is neither flappy nor a sensors file", []),
+    "sensors_unknown_key_estimator": (lambda t: node("fwuav_sim.ros.estimator_node", "-p", "sensors:=" + str(
+        params_file(t, b"mocap: {rate: 200}\n", "s.yaml"))), r"sensors\[s\.yaml\]\.mocap\.rate: unknown key", []),
+})
+
 SCENARIO.update({  # what YAML itself accepts but nobody meant (fwuav_sim.yamlfile)
     "yaml_syntax_error": (lambda t: fwuav("simulate", scenario_text(t, "syn", lambda x: x + "  oops: [1,\n"),
                                           "-o", t / "out.npz"),

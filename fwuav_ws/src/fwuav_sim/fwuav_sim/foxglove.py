@@ -16,7 +16,10 @@ JSON format Foxglove exports (``configById`` + a ``layout`` split tree + ``globa
 - Plot: the six Delta of the current period against knot time (``/fwuav/command``; Delta is
   piecewise linear between the knots, so the plotted polyline is Delta(t) for that period);
 - RawMessages: the last ``/fwuav/controller_status`` (solve time, iterations, outcome);
-- Plot, in a bag flown in wind: the air's velocity w [m/s] in ``fwuav_ned`` (``/fwuav/wind``).
+- Plot, in a bag flown in wind: the air's velocity w [m/s] in ``fwuav_ned`` (``/fwuav/wind``);
+- Plot, in a bag flown on estimated state (docs/sensing.md): the pitch rate Omega_2 [rad/s] as the gyro
+  measures it (``/fwuav/imu``), as the estimator has it at each boundary (``/fwuav/estimate/boundary_state``)
+  and as it is (``/fwuav/body_state``).
 
 A bag recorded without the MPC node has no tracking error: those two plots stay empty there.
 """
@@ -43,9 +46,10 @@ def _plot(title: str, series: list[dict], y_label: str, **extra) -> dict:
             "xAxisVal": "timestamp", "yAxisLabel": y_label, "sidebarDimension": 240, **extra}
 
 
-def layout(knots: int = DEFAULT_KNOTS, path: bool = False, wind: bool = False) -> dict:
+def layout(knots: int = DEFAULT_KNOTS, path: bool = False, wind: bool = False, sensing: bool = False) -> dict:
     """The layout document; ``knots`` = N_s + 1 values per Delta parameter in a command; ``path``: the 3D
-    panel draws /fwuav/path too; ``wind``: a plot of /fwuav/wind beside the position error."""
+    panel draws /fwuav/path too; ``wind``: a plot of /fwuav/wind beside the position error; ``sensing``: a plot
+    of the pitch rate measured, estimated and true beside it."""
     three_d = {
         "foxglovePanelTitle": "butterfly in the world frame (ENU, +z up; TF from the simulator)",
         "followTf": WORLD_FRAME, "followMode": "follow-position",
@@ -89,6 +93,12 @@ def layout(knots: int = DEFAULT_KNOTS, path: bool = False, wind: bool = False) -
             for a, d, c in zip("xyz", ("north", "east", "down"), COLOURS)], "w [m/s]")
         errors = {"direction": "row", "first": "Plot!position",
                   "second": {"direction": "row", "first": "Plot!wind", "second": "Plot!attitude"}}
+    if sensing:
+        ids["Plot!sensing"] = _plot("pitch rate Omega_2: gyro, estimate at the boundaries, truth [rad/s]", [
+            _series(f"{topic('imu')}.angular_velocity.y", "gyro", COLOURS[4]),
+            _series(f"{topic('estimate_boundary_state')}.angular_velocity.y", "estimate", COLOURS[1]),
+            _series(f"{topic('body_state')}.angular_velocity.y", "truth", COLOURS[0])], "Omega_2 [rad/s]")
+        errors = {"direction": "row", "first": errors, "second": "Plot!sensing"}
     tree = {"direction": "row", "splitPercentage": 40, "first": "3D!fwuav",
             "second": {"direction": "column", "splitPercentage": 50,
                        "first": errors,
@@ -122,9 +132,17 @@ def has_wind(bag: str | Path) -> bool:
     return any(True for _ in BagReader(bag).messages({topic("wind")}))
 
 
+def has_estimate(bag: str | Path) -> bool:
+    """Whether a bag was flown on estimated state (holds /fwuav/estimate/boundary_state)."""
+    from fwuav_sim.bag import BagReader
+
+    return any(True for _ in BagReader(bag).messages({topic("estimate_boundary_state")}))
+
+
 def write_layout(bag: str | Path, path: str | Path) -> Path:
     """Write the layout for a bag (its command size sets the Delta slices; a path's track if it has one; the
-    wind if it was flown in wind) to ``path``."""
+    wind if it was flown in wind; the pitch rate measured and estimated if it flew on the estimate) to ``path``."""
     path = Path(path)
-    path.write_text(json.dumps(layout(knots_in_bag(bag), has_path(bag), has_wind(bag)), indent=1) + "\n")
+    path.write_text(json.dumps(layout(knots_in_bag(bag), has_path(bag), has_wind(bag), has_estimate(bag)),
+                               indent=1) + "\n")
     return path
