@@ -295,7 +295,8 @@ def test_a_demo_on_estimated_state_opens_in_foxglove_with_its_sensing_panel(node
     # bring the error below its start, docs/sensing.md)
     assert run.returncode in (0, 1) and "outcome: " in run.stdout, run.stdout + run.stderr
     result = foxglove_check(node, out / "bag", out / LAYOUT_FILE)
-    sensing = {"/fwuav/imu", "/fwuav/mocap/pose", "/fwuav/estimate/boundary_state", "/fwuav/estimate/odometry"}
+    sensing = {"/fwuav/imu", "/fwuav/mocap/pose", "/fwuav/estimate/boundary_state", "/fwuav/estimate/odometry",
+               "/fwuav/estimate/error"}
     assert_opens_in_foxglove(result, out / "bag", CLOSED_LOOP | sensing)
     items = result["layout"]
     assert "Plot!sensing" in {i["panel"] for i in items}

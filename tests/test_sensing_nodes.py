@@ -65,7 +65,7 @@ def test_the_bag_has_the_sensors_and_the_estimate_in_standard_messages(noisy_dem
     with AnyReader([out / "bag"]) as reader:
         for c in reader.connections:
             types[c.topic] = c.msgtype
-        wanted = [c for c in reader.connections if c.topic in ("/fwuav/imu", "/fwuav/mocap/pose",
+        wanted = [c for c in reader.connections if c.topic in ("/fwuav/imu", "/fwuav/mocap/pose", "/fwuav/estimate/error",
                                                                "/fwuav/estimate/boundary_state", "/fwuav/estimate/odometry")]
         for c, t_log, raw in reader.messages(connections=wanted):
             msg = reader.deserialize(raw, c.msgtype)
@@ -88,6 +88,14 @@ def test_the_bag_has_the_sensors_and_the_estimate_in_standard_messages(noisy_dem
     assert all(t_log >= t - 1e-9 for t, t_log, _ in imu)
     assert all(abs(t / h - round(t / h)) < 1e-6 for t, _, _ in mocap + imu)  # measured at substeps
     assert np.allclose(np.diff(delivered), 1 / sensors.mocap.rate_hz, atol=h)
+    errors = [m for _, _, m in stamps["/fwuav/estimate/error"]]
+    summary = json.loads((out / "summary.json").read_text())["sensing"]["estimate_error_by_period"]
+    assert [m.period_index for m in errors] == [b["period"] for b in summary] == list(range(PERIODS + 1))
+    for m, b in zip(errors, summary):  # the node's error of each boundary is the demo's, from the two bag streams
+        v = lambda a: np.array([a.x, a.y, a.z])  # noqa: E731
+        for field, key in (("position_error", "x_m"), ("attitude_error", "theta_rad"),
+                           ("velocity_error", "x_dot_mps"), ("angular_velocity_error", "Omega_radps")):
+            assert np.linalg.norm(v(getattr(m, field))) == pytest.approx(b[key], rel=1e-12, abs=1e-15)
     est = stamps["/fwuav/estimate/boundary_state"]
     assert [m.period_index for _, _, m in est] == list(range(PERIODS + 1))
     odo = stamps["/fwuav/estimate/odometry"]

@@ -54,6 +54,8 @@ TOPICS: dict[str, Topic] = {
     # flies on) and as odometry with its covariance
     "estimate_boundary_state": Topic("fwuav/estimate/boundary_state", "fwuav_msgs/msg/BodyState"),
     "estimate_odometry": Topic("fwuav/estimate/odometry", "nav_msgs/msg/Odometry"),
+    # and, for evaluation, the estimate's error against the simulator's true boundary state
+    "estimate_error": Topic("fwuav/estimate/error", "fwuav_msgs/msg/TrackingError"),
 }
 #: The controller node's service for a new path (fwuav_msgs/srv/SetPath, docs/maneuvers.md).
 SET_PATH_SERVICE = "fwuav/set_path"

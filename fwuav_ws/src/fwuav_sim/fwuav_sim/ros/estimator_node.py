@@ -1,4 +1,4 @@
-"""``ros2 run fwuav_sim estimator_node`` / ``./fwuav estimator``: the state estimator as a ROS 2 node
+"""``ros2 run fwuav_sim estimator_node``: the state estimator as a ROS 2 node
 (docs/sensing.md).
 
 Wiring only: the simulator's contract (/fwuav/simulator_info) and the first true boundary state (the initial
@@ -6,7 +6,9 @@ fix, estimation/onboard.initial_fix) set up the EKF (estimation/ekf.py); the mot
 measurements, each period's command its process input. Once a period's measurements are all delivered (the
 sensors' sample schedule says how many), it publishes the estimate at the next boundary on
 fwuav/estimate/boundary_state (a BodyState: remap a controller's fwuav/boundary_state onto it and the
-controller flies on the estimate) and fwuav/estimate/odometry (with covariance). Lock-step flights. Exit
+controller flies on the estimate) and fwuav/estimate/odometry (with covariance), and, for evaluation, its
+error against the simulator's true boundary state on fwuav/estimate/error (a TrackingError; the estimate
+never uses the truth after its initial fix). Lock-step flights. Exit
 status: 0 done or stopped by a signal, 1 the estimator lost the vehicle, 2 invalid parameters.
 """
 from __future__ import annotations
@@ -40,6 +42,11 @@ PARAMS = [
 ]
 
 
+#: How long the estimate's error waits for the true boundary state it is measured against (the simulator publishes
+#: it before it waits for the period's command: it is there, or on its way) [s].
+TRUTH_WAIT_S = 5.0
+
+
 class EstimatorNode(Node):
     def __init__(self) -> None:
         super().__init__("fwuav_estimator")
@@ -49,6 +56,7 @@ class EstimatorNode(Node):
         self.frames = topics.vehicle_frames(v["frame_prefix"], self.get_namespace())
         self.info = None
         self.truth0 = None
+        self.truth: dict[int, object] = {}  # period -> the true boundary state (evaluation only)
         self.commands: dict[int, object] = {}
         self.mocap: list[tuple[int, float, np.ndarray, np.ndarray]] = []  # (k, t, x, R) not yet given to the EKF
         self.imu: list[tuple[int, float, np.ndarray, np.ndarray]] = []
@@ -58,7 +66,7 @@ class EstimatorNode(Node):
             topic, msg_type = ros_io.TOPICS[key]
             self.create_subscription(msg_type, topic, cb, ros_io.QOS[key])
         self.pub = {key: self.create_publisher(ros_io.TOPICS[key][1], ros_io.TOPICS[key][0], ros_io.QOS[key])
-                    for key in ("estimate_boundary_state", "estimate_odometry")}
+                    for key in ("estimate_boundary_state", "estimate_odometry", "estimate_error")}
         self.executor_ = SingleThreadedExecutor()
         self.executor_.add_node(self)
 
@@ -67,8 +75,12 @@ class EstimatorNode(Node):
         self.info = msg
 
     def _on_truth(self, msg) -> None:
-        if self.truth0 is None and msg.period_index == 0 and msg.substep_index == 0:
-            self.truth0 = ros_io.body_state_from_message(msg)
+        if msg.substep_index != 0:
+            return
+        state = ros_io.body_state_from_message(msg)
+        self.truth[int(msg.period_index)] = state
+        if self.truth0 is None and msg.period_index == 0:
+            self.truth0 = state
 
     def _on_command(self, msg) -> None:
         self.commands[msg.period_index] = msg
@@ -135,18 +147,22 @@ class EstimatorNode(Node):
                 self.ekf.receive(_no_mocap(), ImuSamples(k, t, a, b, np.zeros_like(a), np.zeros_like(b)))
             rows.clear()
 
-    def _publish(self, p: int) -> None:
+    def _publish(self, p: int, stop) -> None:
         e = self.ekf.boundary()
         self.pub["estimate_boundary_state"].publish(ros_io.body_state_message(e.t_s, e.state, p, self.S, self.frames.ned))
         self.pub["estimate_odometry"].publish(ros_io.estimate_odometry_message(e.t_s, e.state, e.P, self.frames.ned,
                                                                                self.frames.body))
+        node_runtime.spin_for(self.executor_, TRUTH_WAIT_S, lambda: p in self.truth, stop)  # published before
+        if p in self.truth:
+            self.pub["estimate_error"].publish(ros_io.estimate_error_message(e.t_s, p, e.state, self.truth.pop(p),
+                                                                             self.frames.ned))
 
     def run(self, stop) -> int:
         if not self._wait("simulator_info and the first boundary state",
                           lambda: self.info is not None and self.truth0 is not None, stop):
             return 0 if stop.requested else 1
         self._setup()
-        self._publish(0)
+        self._publish(0, stop)
         self.get_logger().info(f"estimating: T = {self.T_s * 1e3:.6g} ms, {self.S} substeps; sensors "
                                f"{'flappy' if self.sheet == load_sensors('flappy') else 'from a file'}")
         p = 0
@@ -164,7 +180,7 @@ class EstimatorNode(Node):
                 break
             self._give()
             try:
-                self._publish(p + 1)
+                self._publish(p + 1, stop)
             except ParameterError as exc:
                 self.get_logger().error(f"the estimator lost the vehicle: {exc}")
                 return 1

@@ -32,7 +32,7 @@ _CLASSES = {"body_state": BodyState, "boundary_state": BodyState, "odometry": Od
             "markers": MarkerArray, "command": WingKinematicsCommand, "controller_status": ControllerStatus,
             "tracking_error": TrackingError, "clock": Clock, "simulator_info": SimulatorInfo, "path": NavPath,
             "tf": TFMessage, "tf_static": TFMessage, "wind": Vector3Stamped, "mocap_pose": PoseStamped, "imu": Imu,
-            "estimate_boundary_state": BodyState, "estimate_odometry": Odometry}
+            "estimate_boundary_state": BodyState, "estimate_odometry": Odometry, "estimate_error": TrackingError}
 #: key -> (topic name, message class), from topics.TOPICS
 TOPICS = {key: (t.name, _CLASSES[key]) for key, t in topics.TOPICS.items()}
 
@@ -381,3 +381,18 @@ def estimate_odometry_message(t_s: float, state: ModelBodyState, P: np.ndarray, 
     msg.pose.covariance = pose.reshape(-1).tolist()
     msg.twist.covariance = twist.reshape(-1).tolist()
     return msg
+
+
+def estimate_error_message(t_s: float, period: int, estimate: ModelBodyState, truth: ModelBodyState,
+                           frame_id: str) -> TrackingError:
+    """The estimate's error against the truth at a boundary, as a TrackingError: x^ - x, log(R^T R^) (the
+    estimate's attitude in the true body frame), x_dot^ - x_dot, Omega^ - Omega, ||W_x o (X^ - X)||."""
+    from fwuav_sim.estimation.ekf import ominus
+    from fwuav_sim.tracking import W_X
+
+    e = ominus(estimate, truth)[0]
+    weighted = float(np.linalg.norm(W_X * (estimate.to_vector()[0] - truth.to_vector()[0])))
+    return TrackingError(header=Header(stamp=stamp(t_s), frame_id=frame_id), time_s=float(t_s),
+                         period_index=int(period), substep_index=0, position_error=_v3(e[0:3]),
+                         attitude_error=_v3(e[3:6]), velocity_error=_v3(e[6:9]), angular_velocity_error=_v3(e[9:12]),
+                         weighted_error=weighted)
