@@ -131,3 +131,37 @@ def test_the_accelerometer_bias_is_learned(commands):
         out = session.fly_period(knots)
         ob.flown(out.period_index, out.t, out.state, out.n_valid, sc.model, sc.kinematics, delta, None)
     assert first > 0.3 and miss < 0.3 * first
+
+
+def test_a_boundary_estimate_uses_no_motion_capture_delivered_after_it(commands):
+    """Motion capture measured in the last delay before boundary 4 is delivered after it: replaced by nonsense,
+    the estimate at boundary 4 keeps its bits (the estimator waited for it), and the one at boundary 5 changes
+    (it is used once delivered)."""
+    from fwuav_sim.model.sensors import MocapSamples
+
+    def run(spoil: bool):
+        sc = load_scenario("paper_initial")
+        session = Session(sc, SimSettings())
+        ob = Sensing(SensorConfig(seed=1)).onboard(sc.model, session.T_s, 100, session.state, None)
+        out = []
+        receive = ob.ekf.receive
+        for p, knots in enumerate(commands[:6]):
+            out.append(ob.boundary().state)
+            delta = session.schedule(knots)
+            ob.command(sc.kinematics, delta)
+            flown = session.fly_period(knots)
+            if spoil and p == 3:
+                def spoiled(mocap, imu, t_next=flown.t[-1]):
+                    late = mocap.available_s > t_next + 1e-12
+                    assert late.any()
+                    return receive(MocapSamples(mocap.k, mocap.t_s, mocap.available_s,
+                                                np.where(late[:, None], mocap.x_m + 0.01, mocap.x_m), mocap.R_wb), imu)
+                ob.ekf.receive = spoiled
+            ob.flown(flown.period_index, flown.t, flown.state, flown.n_valid, sc.model, sc.kinematics, delta, None)
+            ob.ekf.receive = receive
+        return out
+
+    clean, spoiled = run(False), run(True)
+    for p in range(5):
+        assert all(np.array_equal(a, b) for a, b in zip(clean[p], spoiled[p])), p
+    assert not np.array_equal(clean[5].x, spoiled[5].x)

@@ -186,6 +186,55 @@ def controllers_section(args) -> dict:
     return {"periods": periods, "T_s": setup.T_s, "controllers": runs, "loadavg": loads}
 
 
+def sensing_section(args) -> dict:
+    """The cost per period of sensing (docs/sensing.md) beside the kernel's: the sensors measuring a flown
+    period (the plant's specific force at its rows, numpy, and the draws), and the estimator's boundary and
+    command (its nominal flown with 12 perturbed flights in one batch, the mean flown again after each motion
+    capture, ~100 propagations and ~100 updates), replaying the default controller's commands of a flight from
+    the paper's state on Flappy's sensors. A measurement, not a test."""
+    import time
+
+    from fwuav_sim.estimation.onboard import Sensing
+    from fwuav_sim.model.sensors import SensorConfig
+    from fwuav_sim.model.simulate import simulate
+
+    from fwuav_mpc.control.controller import ControlSetup
+    from fwuav_mpc.control.loop import fly
+    from fwuav_mpc.control.registry import make_controller
+
+    periods = int(getattr(args, "controller_periods", 6))
+    setup = ControlSetup()
+    commands = [c.delta for c in fly(make_controller("rt-mpc", setup), periods).commands]
+    sc = load_scenario("paper_initial")
+    kernel = median_per_call(lambda: simulate(sc.model, sc.kinematics, sc.state0, 1, setup.substeps_per_period),
+                             5, 20)
+    load0 = _load()
+    measure, estimate = [], []
+    for repeat in range(3):
+        session = Session(sc, SimSettings())
+        onboard = Sensing(SensorConfig(seed=repeat)).onboard(sc.model, session.T_s, setup.substeps_per_period,
+                                                             session.state, None)
+        for knots in commands:
+            t0 = time.perf_counter()
+            onboard.boundary()
+            delta = session.schedule(knots)
+            onboard.command(sc.kinematics, delta)
+            t1 = time.perf_counter()
+            out = session.fly_period(knots)
+            t2 = time.perf_counter()
+            onboard.flown(out.period_index, out.t, out.state, out.n_valid, sc.model, sc.kinematics, delta, None)
+            t3 = time.perf_counter()
+            estimate.append(t1 - t0)
+            measure.append(t3 - t2)
+    est, mea = float(np.median(estimate[1:])), float(np.median(measure))
+    print(f"\nSensing per period ({periods} periods x 3 seeds, in-process; T = {setup.T_s * 1e3:.1f} ms): the "
+          f"kernel flies one period in {kernel * 1e3:.2f} ms; the sensors measure it in {mea * 1e3:.2f} ms "
+          f"({mea / kernel:.1f}x the kernel); the estimator's boundary and command take {est * 1e3:.1f} ms median "
+          f"({est / kernel:.1f}x), max {max(estimate) * 1e3:.1f} ms; load average {load0} | {_load()}")
+    return {"periods": periods, "kernel_period_s": kernel, "measure_median_s": mea, "estimator_median_s": est,
+            "estimator_max_s": float(max(estimate)), "loadavg": [load0, _load()]}
+
+
 def gym_section(args) -> dict:
     """Steps per second of the Gymnasium environment (one step = one flapping period): the single
     environment and the vector one with ``--env-batch`` flights, Delta = 0 actions, the flight

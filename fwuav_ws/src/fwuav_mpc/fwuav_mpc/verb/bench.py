@@ -12,7 +12,7 @@ from fwuav_sim.verb import add_force, count, ranged
 NAME = "bench"
 HELP = ("benchmark the flight model, the simulator node + recorder, the MPC, any controller, the learned "
         "controller's inference and the Gymnasium env")
-SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "learned", "gym")
+SECTIONS = ("model", "node", "mpc", "realtime", "controllers", "sensing", "learned", "gym")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -60,7 +60,7 @@ def main(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from fwuav_mpc.ros.realtime_bench import realtime_section
-    from fwuav_mpc.studies.bench import controllers_section, gym_section, learned_section, mpc_section
+    from fwuav_mpc.studies.bench import controllers_section, gym_section, learned_section, mpc_section, sensing_section
     from fwuav_sim.benchmark import model_section
     from fwuav_sim.outputs import OutputError, check_new_file
     from fwuav_sim.ros.bench_node import node_section
@@ -72,7 +72,8 @@ def main(args: argparse.Namespace) -> int:
             print(f"fwuav bench: {exc}", file=sys.stderr)
             return 2
     sections = {"model": model_section, "node": node_section, "mpc": mpc_section, "realtime": realtime_section,
-                "controllers": controllers_section, "learned": learned_section, "gym": gym_section}
+                "controllers": controllers_section, "sensing": sensing_section, "learned": learned_section,
+                "gym": gym_section}
     names = args.only or SECTIONS
     figures = {name: sections[name](args) for name in names}
     if args.json:
