@@ -320,3 +320,24 @@ def test_a_flight_is_the_same_bits_whatever_the_process_flew_before():
     runs = {how: subprocess.run([sys.executable, "-c", ORDER_SCRIPT, how], capture_output=True, text=True,
                                 timeout=600, check=True).stdout for how in ("single-only", "batch-first")}
     assert runs["single-only"] == runs["batch-first"] and len(runs["single-only"]) == 65, runs
+
+
+def test_the_cheap_key_of_the_kernels_arguments_is_equal_only_where_numbas_types_are():
+    """_load_in_order skips numba's typeof (~1 ms a rollout) for argument lists whose _cheap_key it has seen:
+    two lists of one cheap key must have one list of numba types."""
+    from numba import typeof
+
+    from fwuav_sim.model.fast import _cheap_key
+
+    a = np.zeros((4, 3))
+    ro = a.copy()
+    ro.flags.writeable = False
+    candidates = [a, a.copy(), a.T, a[:, :2], a[::2], ro, np.zeros((4, 3), dtype=np.float32), np.zeros(3),
+                  np.zeros((4, 3, 1)), np.zeros(3, dtype=np.int64), 1.0, 2.5, True, False, 3, -7, 2**40]
+    for x in candidates:
+        for y in candidates:
+            kx, ky = _cheap_key([x]), _cheap_key([y])
+            assert kx is not None and ky is not None
+            if kx == ky:
+                assert typeof(x) == typeof(y), (x, y)
+    assert _cheap_key([(1, 2)]) is None and _cheap_key([2**70]) is None  # typeof decides these

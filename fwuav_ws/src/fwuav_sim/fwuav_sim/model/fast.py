@@ -905,6 +905,23 @@ def diagnostics(model, kin, h, t0, delta, out, n_valid, winds=None) -> dict[str,
 
 
 _LOADED: set = set()  #: the argument types whose kernels this process has loaded (_load_in_order)
+_LOADED_CHEAP: set = set()  #: the same, by _cheap_key (what numba's typeof of each argument depends on)
+
+
+def _cheap_key(values) -> tuple | None:
+    """A key equal for two argument lists only if numba types them alike (an array by dtype, ndim, layout
+    flags, writeability and alignment; a Python float, bool or int64-sized int by its type), or None for any
+    other argument (then typeof decides). numba's typeof costs ~30 us an argument, ~1 ms a rollout call."""
+    out = []
+    for a in values:
+        if isinstance(a, np.ndarray):
+            f = a.flags
+            out.append((a.dtype, a.ndim, f.c_contiguous, f.f_contiguous, f.writeable, f.aligned))
+        elif type(a) in (float, bool) or (type(a) is int and -2**63 <= a < 2**63):
+            out.append(type(a))
+        else:
+            return None
+    return tuple(out)
 
 
 def _load_in_order(kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, args) -> None:
@@ -915,7 +932,13 @@ def _load_in_order(kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, g
     supplies them to the other: measured, the same period flown from the same state with the same
     command gave other last bits (~1e-15) in a process that had flown a batch before. With the order
     fixed, every process runs the same code."""
-    key = tuple(typeof(a) for a in (kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, *args))
+    values = (kp, knots, d_t0, d_dt, t0_g, h_g, c, table, sixth_m, rates, group, h, *args)
+    cheap = _cheap_key(values)
+    if cheap is not None and cheap in _LOADED_CHEAP:
+        return
+    key = tuple(typeof(a) for a in values)
+    if cheap is not None:
+        _LOADED_CHEAP.add(cheap)
     if key in _LOADED:
         return
     no_wind = np.zeros((0, 1, 3))
