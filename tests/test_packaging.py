@@ -65,7 +65,8 @@ ROSDEP_KEYS = {
     "psutil": "python3-psutil", "distributed": "python3-distributed-pip", "pyarrow": "python3-pyarrow-pip",
     "gymnasium": "python3-gymnasium-pip", "sklearn": "python3-sklearn", "threadpoolctl": "python3-threadpoolctl-pip",
     **{m: m for m in ("rclpy", "rcl_interfaces", "builtin_interfaces", "ament_index_python", "std_msgs",
-                      "geometry_msgs", "nav_msgs", "visualization_msgs", "rosgraph_msgs", "tf2_msgs", "fwuav_msgs", "fwuav_sim")},
+                      "geometry_msgs", "nav_msgs", "sensor_msgs", "visualization_msgs", "rosgraph_msgs", "tf2_msgs", "fwuav_msgs",
+                      "fwuav_sim")},
 }
 
 
