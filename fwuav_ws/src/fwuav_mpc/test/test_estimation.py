@@ -74,8 +74,11 @@ def test_on_noiseless_sensors_the_estimate_converges_to_the_truth(commands):
 def test_on_noisy_sensors_the_error_lies_within_the_estimators_covariance(commands):
     z = np.concatenate([np.abs(e[1:] / s[1:]) for e, s in
                         (replay(commands, Sensing(SensorConfig(seed=seed)), 12) for seed in range(4))])
-    assert np.mean(z <= 2.0) >= 0.95  # 95.4 % for a Gaussian of exactly this covariance
-    assert np.mean(z <= 0.5) <= 0.8  # and not a covariance so wide that anything fits (38 % for a Gaussian)
+    assert np.mean(z <= 3.0) >= 0.95  # within the 3-sigma bounds (99.7 % for a Gaussian of this covariance)
+    # and the covariance is the error's: the mean normalized estimation error squared per dimension is 1 for a
+    # consistent filter (measured 0.99), above for an overconfident one, below for one so wide anything fits
+    nees = np.mean(np.sum(z ** 2, axis=1)) / z.shape[1]
+    assert 0.75 <= nees <= 1.5, nees  # (a process noise 30 times too large: 0.61)
 
 
 def test_a_flight_on_estimated_state_is_judged_against_the_truth_and_repeats_bit_for_bit():
