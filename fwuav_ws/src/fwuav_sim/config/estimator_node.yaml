@@ -15,5 +15,9 @@ fwuav_estimator:
     periods: 0
     # longest wait for the contract, a command or a period's measurements [s] (a number in [0.1, 86400])
     wait_timeout_s: 600.0
+    # before the first estimate, wait for this many nodes subscribed to it (a controller remapped onto it, a recorder): a volatile topic's first message is lost to a reader not yet matched (an integer in [0, 1000])
+    wait_for_subscribers: 1
+    # longest wait for those subscribers [s]; then it starts anyway, with a warning (a number in [0, 3600])
+    startup_timeout_s: 10.0
     # prefix of this vehicle's TF frame names (e.g. uav1/); auto: the node's namespace (a string)
     frame_prefix: auto

@@ -130,8 +130,9 @@ def fly_closed_loop(out: Path, scenario: Path, periods: int, variant: str, mpc_p
                           topics.TOPICS["boundary_state"].name: topics.TOPICS["estimate_boundary_state"].name})
     procs = [rec, mpc]
     if sensor_seed is not None:
-        procs.append(NodeProcess("fwuav_sim.ros.estimator_node", {"seed": sensor_seed, "periods": periods}, env,
-                                 logs / "estimator.log"))
+        procs.append(NodeProcess("fwuav_sim.ros.estimator_node", {"seed": sensor_seed, "periods": periods,
+                                                                  "wait_for_subscribers": 2},  # controller, recorder
+                                 env, logs / "estimator.log"))
     try:
         rec.wait_for("recording to")
         mpc.wait_for(" ready (")

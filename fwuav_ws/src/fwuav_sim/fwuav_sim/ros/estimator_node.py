@@ -9,7 +9,8 @@ fwuav/estimate/boundary_state (a BodyState: remap a controller's fwuav/boundary_
 controller flies on the estimate) and fwuav/estimate/odometry (with covariance), and, for evaluation, its
 error against the simulator's true boundary state on fwuav/estimate/error (a TrackingError; the estimate
 never uses the truth after its initial fix). Lock-step flights. Exit
-status: 0 done or stopped by a signal, 1 the estimator lost the vehicle, 2 invalid parameters.
+status: 0 done or stopped by a signal, 1 the estimator lost the vehicle or waited in vain (wait_timeout_s), 2
+invalid parameters.
 """
 from __future__ import annotations
 
@@ -38,6 +39,11 @@ PARAMS = [
     Param("periods", 0, "publish the estimates of boundaries 0 .. periods, then exit; 0: until stopped", (0, 100_000)),
     Param("wait_timeout_s", 600.0, "longest wait for the contract, a command or a period's measurements [s]",
           (0.1, 86_400.0)),
+    Param("wait_for_subscribers", 1, "before the first estimate, wait for this many nodes subscribed to it (a "
+          "controller remapped onto it, a recorder): a volatile topic's first message is lost to a reader not yet "
+          "matched", (0, 1000)),
+    Param("startup_timeout_s", 10.0, "longest wait for those subscribers [s]; then it starts anyway, with a warning",
+          (0.0, 3600.0)),
     Param("frame_prefix", "auto", "prefix of this vehicle's TF frame names (e.g. uav1/); auto: the node's namespace"),
 ]
 
@@ -53,6 +59,7 @@ class EstimatorNode(Node):
         v = node_runtime.declare(self, PARAMS)
         self.sheet = load_sensors(v["sensors"])  # its errors start with "sensors: "
         self.seed, self.periods, self.wait_s = v["seed"], v["periods"], v["wait_timeout_s"]
+        self.subscribers, self.startup_timeout_s = v["wait_for_subscribers"], v["startup_timeout_s"]
         self.frames = topics.vehicle_frames(v["frame_prefix"], self.get_namespace())
         self.info = None
         self.truth0 = None
@@ -104,6 +111,18 @@ class EstimatorNode(Node):
         if not done() and not stop.requested:
             self.get_logger().error(f"no {what} within {self.wait_s:g} s")
         return done()
+
+    def _wait_for_subscribers(self, stop) -> None:
+        """Hold the first estimate until the wanted subscribers are matched (then MATCH_GRACE_S for their side)."""
+        if self.subscribers == 0:
+            return
+        pub = self.pub["estimate_boundary_state"]
+        node_runtime.spin_for(self.executor_, self.startup_timeout_s,
+                              lambda: pub.get_subscription_count() >= self.subscribers, stop)
+        if pub.get_subscription_count() < self.subscribers:
+            self.get_logger().warning(f"only {pub.get_subscription_count()} of {self.subscribers} subscribers on "
+                                      f"{pub.topic_name} after {self.startup_timeout_s:g} s: starting anyway")
+        node_runtime.spin_for(self.executor_, node_runtime.MATCH_GRACE_S, stop=stop)
 
     def _setup(self) -> None:
         info = self.info
@@ -162,12 +181,14 @@ class EstimatorNode(Node):
                           lambda: self.info is not None and self.truth0 is not None, stop):
             return 0 if stop.requested else 1
         self._setup()
+        self._wait_for_subscribers(stop)
         self._publish(0, stop)
         self.get_logger().info(f"estimating: T = {self.T_s * 1e3:.6g} ms, {self.S} substeps; sensors "
                                f"{'flappy' if self.sheet == load_sensors('flappy') else 'from a file'}")
-        p = 0
+        p, timed_out = 0, False
         while not stop.requested and (self.periods == 0 or p < self.periods):
             if not self._wait(f"command of period {p}", lambda: p in self.commands, stop):
+                timed_out = not stop.requested
                 break
             try:
                 self.ekf.command(*self._delta(self.commands.pop(p), p))
@@ -177,6 +198,7 @@ class EstimatorNode(Node):
             n_mocap, n_imu = self._expected(p)
             if not self._wait(f"measurements of period {p}",
                               lambda: self.counts["mocap"] >= n_mocap and self.counts["imu"] >= n_imu, stop):
+                timed_out = not stop.requested
                 break
             self._give()
             try:
@@ -187,7 +209,7 @@ class EstimatorNode(Node):
             p += 1
         node_runtime.drain(self, self.pub.values(), 5.0 if stop.requested else node_runtime.DRAIN_TIMEOUT_S)
         self.get_logger().info(f"done: {p} periods estimated")
-        return 0
+        return 1 if timed_out else 0
 
 
 def _no_mocap() -> MocapSamples:
