@@ -128,7 +128,7 @@ SCENARIO.update({  # sensors (docs/sensing.md): in the scenario, as node paramet
     "sensors_rate_above_the_substep_rate": (lambda t: fwuav("simulate", scenario(t, "sr", lambda d: d.update(
         sensors={"imu": {"rate_hz": 5000}})), "-o", t / "out.npz"),
         r"invalid scenario: sensors\.imu\.rate_hz: must be at most the substep rate 1175\.75 Hz "
-        r"\(T / substeps_per_period\), got 5000$", ["out.npz"]),
+        r"\(substeps_per_period / T\), got 5000$", ["out.npz"]),
     "sensors_file_missing_node": (lambda t: node(SIM, "-p", "sensors:=/no/such.yaml"),
                                   r"sensors: '/no/such\.yaml' is neither flappy nor a sensors file", []),
     "sensors_unknown_key_estimator": (lambda t: node("fwuav_sim.ros.estimator_node", "-p", "sensors:=" + str(

@@ -43,12 +43,15 @@ def test_the_flight_on_the_estimate_over_dds_is_the_in_process_flight(noisy_demo
     assert s["boundaries"] == PERIODS + 1 and s["sensor_seed"] == 5
     from fwuav_sim.estimation.onboard import rms_by_component
 
-    want = rms_by_component(inproc.estimate_error)
+    # the summary's errors per period are the in-process estimator's at the boundaries a command answered
+    # (the summary has one more: the last boundary)
+    by_period = s["estimate_error_by_period"]
+    for p, e in enumerate(inproc.estimate_error):
+        assert by_period[p]["Omega_radps"] == pytest.approx(np.linalg.norm(e[9:12]), rel=1e-4)
+        assert by_period[p]["x_m"] == pytest.approx(np.linalg.norm(e[0:3]), rel=1e-4)
     got = [s["estimate_rms"][k] for k in ("x_m", "theta_rad", "x_dot_mps", "Omega_radps")]
-    # the summary's RMS is over every boundary the estimator published, the flight's over those a command answered
-    assert got[0] > 0 and all(g > 0 for g in got)
+    assert all(g > 0 for g in got) and rms_by_component(inproc.estimate_error).shape == (4,)
     assert "on estimated state (flappy sensors, seed 5)" in run.stdout and (out / "logs" / "estimator.log").is_file()
-    assert want.shape == (4,)
 
 
 def test_the_bag_has_the_sensors_and_the_estimate_in_standard_messages(noisy_demo):

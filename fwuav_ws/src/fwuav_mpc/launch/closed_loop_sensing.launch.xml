@@ -22,6 +22,7 @@
     <param name="sensors" value="$(var sensors)"/>
     <param name="seed" value="$(var sensor_seed)"/>
     <param name="periods" value="$(var periods)"/>
+    <param name="wait_for_subscribers" value="2"/>
   </node>
   <node pkg="fwuav_sim" exec="record_node" name="fwuav_recorder" namespace="$(var namespace)" output="screen">
     <param name="output" value="$(var bag)"/>

@@ -427,7 +427,7 @@ def main(args) -> int:
     if getattr(args, "sensing", "true") == "noisy" and float(getattr(args, "real_time_factor", 0.0) or 0.0) > 0:
         print("fwuav demo: --sensing noisy: lock-step only (without --real-time-factor)", file=sys.stderr)
         return 2
-    if getattr(args, "sensor_seed", 0) and getattr(args, "sensing", "true") != "noisy":
+    if getattr(args, "sensor_seed", None) is not None and getattr(args, "sensing", "true") != "noisy":
         print("fwuav demo: --sensor-seed: the sensors' seed, for --sensing noisy only", file=sys.stderr)
         return 2
     if wind_spec is not None and (path_file or getattr(args, "reference", None)):
@@ -551,8 +551,9 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
     scenario = demo_scenario(out, variant, periods, mpc_params.get("delta_rates", "with"), reference, bool(path), wind,
                              getattr(args, "wind_start", None) or "perturbed")
     noisy = getattr(args, "sensing", "true") == "noisy"
+    sensor_seed = args.sensor_seed if getattr(args, "sensor_seed", None) is not None else 0
     run = fly_closed_loop(out, scenario, periods, variant, mpc_params, rtf, reference,
-                          args.sensor_seed if noisy else None)
+                          sensor_seed if noisy else None)
     if phase is not None:
         phase[0] = "analysing"
     wall = time.perf_counter() - t0
@@ -598,7 +599,7 @@ def _run(args, out: Path, periods: int, controller: str, policy: str | None = No
                            "told_mps": list(held[1]) if held else None,
                            "reference_file": reference if held else None}
     if noisy:
-        summary["sensing"] = estimate_report(out / "bag", FLAPPY, args.sensor_seed)
+        summary["sensing"] = estimate_report(out / "bag", FLAPPY, sensor_seed)
     if path:
         summary.update(path_file=path[0], path=followed["segments"],
                        final_position_error_m=followed["final_position_error_m"])

@@ -94,7 +94,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="what the controller flies on: true (default), the true state; noisy, the estimator node's "
                              "state from the simulator's motion capture and IMU with Flappy's figures (lock-step; "
                              "docs/sensing.md); summary.json gets the estimate's RMS errors")
-    parser.add_argument("--sensor-seed", type=count(0, 2**31 - 1), default=0, metavar="N",
+    parser.add_argument("--sensor-seed", type=count(0, 2**31 - 1), default=None, metavar="N",
                         help="with --sensing noisy: the seed of the sensors' noise (default 0)")
     parser.add_argument("-o", "--output", help="output directory, new or empty (default runs/<UTC timestamp>)")
     parser.add_argument("--force", action="store_true",

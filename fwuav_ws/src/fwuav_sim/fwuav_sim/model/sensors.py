@@ -101,7 +101,7 @@ class SensorConfig:
         for name, rate in (("mocap.rate_hz", self.mocap.rate_hz), ("imu.rate_hz", self.imu.rate_hz)):
             if rate > substep_hz * (1 + _GRID_TOL):
                 raise ParameterError(f"{name}: must be at most the substep rate {substep_hz:.6g} Hz "
-                                     f"(T / substeps_per_period), got {rate:g}")
+                                     f"(substeps_per_period / T), got {rate:g}")
         if self.mocap.delay_s >= T_s:
             raise ParameterError(f"mocap.delay_s: must be shorter than a period ({T_s:.6g} s), "
                                  f"got {self.mocap.delay_s:g}")

@@ -131,6 +131,10 @@ class EstimatorNode(Node):
         scenario = load_scenario(info.scenario)
         orbit = with_variant(load_scenario(info.reference), info.variant) if info.reference else scenario
         self.kinematics, self.sixth, self.rates = scenario.kinematics, info.sixth_control, info.delta_rates
+        try:
+            self.sheet.check_timing(self.h, self.T_s)
+        except ParameterError as exc:
+            raise ParameterError(f"sensors: {exc}") from None
         self.ekf = Ekf(orbit.model, self.T_s, self.S, self.sheet, EstimatorConfig(),
                        initial_fix(self.truth0, EstimatorConfig(), self.seed), orbit.wind)
         self.orbits: dict[str, object] = {}
@@ -180,7 +184,11 @@ class EstimatorNode(Node):
         if not self._wait("simulator_info and the first boundary state",
                           lambda: self.info is not None and self.truth0 is not None, stop):
             return 0 if stop.requested else 1
-        self._setup()
+        try:
+            self._setup()
+        except (ParameterError, ScenarioError) as exc:  # the data sheet against the simulator's timing, its files
+            self.get_logger().error(f"invalid parameter: {exc}")
+            return 2
         self._wait_for_subscribers(stop)
         self._publish(0, stop)
         self.get_logger().info(f"estimating: T = {self.T_s * 1e3:.6g} ms, {self.S} substeps; sensors "

@@ -24,6 +24,7 @@ from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
 from fwuav_sim.estimation.onboard import true_specific_force
+from fwuav_sim.model.params import ParameterError
 from fwuav_sim.model.sensors import Sensors
 from fwuav_sim.scenario import (ScenarioError, load_scenario, load_sensors, load_wind, reference_of, with_variant,
                                 with_wind)
@@ -83,7 +84,7 @@ NODE_KEYS = ("scenario", "reference", "variant", "wind", "delta_rates", "wait_fo
              "frame_prefix", "publish_clock", "sensors", "sensor_seed")  # resolved here
 SENSOR_TOPICS = ("mocap_pose", "imu")
 #: the estimator node's topics, and the controller's
-NOT_PUBLISHED = ("command", "controller_status", "path", "estimate_boundary_state", "estimate_odometry")
+NOT_PUBLISHED = ("command", "controller_status", "path", "estimate_boundary_state", "estimate_odometry", "estimate_error")
 
 
 class SimNode(Node):
@@ -105,7 +106,10 @@ class SimNode(Node):
         if sensors is not None and values["sensor_seed"] >= 0:
             sensors = replace(sensors, seed=values["sensor_seed"])
         T_s = float(scenario.kinematics.T)
-        self.sensors = None if sensors is None else Sensors(sensors, T_s / self.settings.substeps_per_period, T_s)
+        try:
+            self.sensors = None if sensors is None else Sensors(sensors, T_s / self.settings.substeps_per_period, T_s)
+        except ParameterError as exc:
+            raise ScenarioError(f"sensors: {exc}") from None
         self.pending: list[tuple[float, str, object]] = []  # sensor messages to publish at their time
         self.session = Session(scenario, self.settings)
         self.session.warm_up()
