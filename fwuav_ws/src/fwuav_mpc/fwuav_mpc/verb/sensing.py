@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import add_force, count, scheduler_address
+from fwuav_sim.verb import add_engine, add_force, count
 
 NAME = "sensing"
 HELP = "the sensing study: every controller on the true state and on the estimate of noisy sensors (tables)"
@@ -20,9 +20,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seeds", type=count(1, 1000), default=10, help="sensor seeds per estimated-state row (default 10)")
     parser.add_argument("--quick", action="store_true", help="the default controller only, Flappy's sensors and a "
                         "0.3 deg/s gyro")
-    where = parser.add_mutually_exclusive_group()  # the engine of ./fwuav campaign (fwuav_sim.engine)
-    where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
-    where.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address, help="an existing Dask scheduler, tcp://HOST:PORT")
+    add_engine(parser)
     add_force(parser)
 
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from fwuav_sim.verb import add_force, count, scheduler_address
+from fwuav_sim.verb import add_engine, add_force
 
 NAME = "wind"
 HELP = "the wind study: holding position in steady wind, gusts and turbulence (tables and a figure)"
@@ -16,9 +16,7 @@ DESCRIPTION = ("Flies every case of docs/wind.md in-process (the simulator node'
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-o", "--output", required=True, metavar="DIR", help="output folder (new or empty)")
     parser.add_argument("--quick", action="store_true", help="the 0.5 m/s head- and tailwind and one gust only")
-    where = parser.add_mutually_exclusive_group()  # the engine of ./fwuav campaign (fwuav_sim.engine)
-    where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
-    where.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address, help="an existing Dask scheduler, tcp://HOST:PORT")
+    add_engine(parser)
     add_force(parser)
 
 

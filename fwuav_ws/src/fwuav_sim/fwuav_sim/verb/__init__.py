@@ -78,6 +78,13 @@ def add_force(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--force", action="store_true", help="replace outputs that exist already (refused otherwise)")
 
 
+def add_engine(parser: argparse.ArgumentParser) -> None:
+    """``--workers N | --scheduler ADDRESS``: where a study's flights run (fwuav_sim.engine, as ./fwuav campaign)."""
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument("--workers", type=count(1, 1024), help="worker processes of the embedded local cluster (default: one per core)")
+    where.add_argument("--scheduler", metavar="ADDRESS", type=scheduler_address, help="an existing Dask scheduler, tcp://HOST:PORT")
+
+
 def add_wind(parser: argparse.ArgumentParser) -> None:
     """``--wind SPEC``: the air the vehicle flies in (scenario.load_wind; docs/model.md §4.4)."""
     parser.add_argument("--wind", metavar="SPEC", default=None,
