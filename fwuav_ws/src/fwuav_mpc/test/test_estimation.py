@@ -105,7 +105,7 @@ def test_a_flight_on_estimated_state_is_judged_against_the_truth_and_repeats_bit
 
 def test_the_nominals_transition_and_force_jacobian_equal_finite_differences_of_the_model():
     from fwuav_sim.estimation.ekf import fly_nominal, oplus
-    from fwuav_sim.estimation.onboard import true_specific_force
+    from fwuav_sim.model.sensors import true_specific_force
     from fwuav_sim.model.simulate import simulate
 
     sc = load_scenario("hover_abdomen")

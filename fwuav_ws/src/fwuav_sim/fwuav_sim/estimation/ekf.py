@@ -26,10 +26,10 @@ import numpy as np
 from fwuav_sim.model.kinematics import DeltaSchedule, FlappingKinematics
 from fwuav_sim.model.lie import expm_so3, hat
 from fwuav_sim.model.params import ParameterError
-from fwuav_sim.model.sensors import ImuSamples, MocapSamples, SensorConfig, specific_force_b
-from fwuav_sim.model.simulate import accelerations, simulate
+from fwuav_sim.model.sensors import ImuSamples, MocapSamples, SensorConfig, true_specific_force
+from fwuav_sim.model.simulate import simulate
 from fwuav_sim.model.state import BodyState, FlightModel
-from fwuav_sim.model.wind import Wind, batch_winds
+from fwuav_sim.model.wind import Wind
 from fwuav_sim.model.wind import _finite
 from fwuav_sim.tracking import rotation_vector
 
@@ -131,9 +131,7 @@ def fly_nominal(model: FlightModel, kin: FlappingKinematics, state0: BodyState, 
     # columns of Phi(k, 0): the perturbed flights' errors from the nominal at every row, / eps
     cols = np.stack([ominus(traj.rows_of(j), nom) for j in range(1, N_BODY + 1)], axis=-1) / eps  # (S+1, 12, 12)
     Phi = np.linalg.solve(np.swapaxes(cols[:-1], 1, 2), np.swapaxes(cols[1:], 1, 2)).swapaxes(1, 2)
-    red, _ = accelerations(model, kin, traj.t[0], nom, None if delta is None else delta.repeat(n + 1),
-                           winds=batch_winds(wind, n + 1))
-    f_b = specific_force_b(nom.R, red.x_ddot, model.params.g)
+    f_b = true_specific_force(model, kin, traj.t[0], nom, delta, wind)
     # d x_ddot_k / d error_0 = d/dt of the velocity rows of Phi(k, 0); in the error at row k: times Phi(k, 0)^-1
     dxdd = np.linalg.solve(np.swapaxes(cols, 1, 2), np.swapaxes(_time_derivative(cols[:, _V, :], h), 1, 2)).swapaxes(1, 2)
     H_f = np.einsum("nji,njc->nic", nom.R, dxdd)

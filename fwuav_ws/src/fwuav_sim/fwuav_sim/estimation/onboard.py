@@ -1,8 +1,8 @@
 """The on-board pipeline of one flight in-process: the sensors measure each flown period, the
 estimator turns what has been delivered into the state at the next boundary (docs/sensing.md).
 
-What the loop (fwuav_mpc.control.loop.fly) and the simulator node share: the plant's true specific
-force at the flown rows, the sensors' samples, and the estimator's initial fix.
+What the loop (fwuav_mpc.control.loop.fly) and the simulator node share: the sensors' samples of the
+flown rows (their true specific force: model/sensors.true_specific_force) and the estimator's initial fix.
 """
 from __future__ import annotations
 
@@ -12,20 +12,9 @@ import numpy as np
 
 from fwuav_sim.estimation.ekf import N_BODY, EstimatorConfig, Estimate, Ekf, oplus, prior_sigmas
 from fwuav_sim.model.kinematics import DeltaSchedule, FlappingKinematics
-from fwuav_sim.model.sensors import ImuSamples, MocapSamples, SensorConfig, Sensors, specific_force_b
-from fwuav_sim.model.simulate import accelerations
+from fwuav_sim.model.sensors import ImuSamples, MocapSamples, SensorConfig, Sensors, true_specific_force
 from fwuav_sim.model.state import BodyState, FlightModel
-from fwuav_sim.model.wind import Wind, batch_winds
-
-
-def true_specific_force(model: FlightModel, kin: FlappingKinematics, t_s: np.ndarray, rows: BodyState,
-                        delta: DeltaSchedule | None, wind: Wind | None) -> np.ndarray:
-    """(n, 3) the specific force R^T (x_ddot - g e3) [m/s^2, body] of the plant at rows (batch n) at times
-    t_s (n,), flown with ``delta`` (batch 1) in ``wind``."""
-    n = rows.batch
-    red, _ = accelerations(model, kin, t_s, rows, None if delta is None else delta.repeat(n),
-                           winds=batch_winds(wind, n))
-    return specific_force_b(rows.R, red.x_ddot, model.params.g)
+from fwuav_sim.model.wind import Wind
 
 
 def initial_fix(truth: BodyState, config: EstimatorConfig, seed: int) -> BodyState:

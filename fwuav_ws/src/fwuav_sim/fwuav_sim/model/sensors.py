@@ -23,7 +23,10 @@ import numpy as np
 
 from .lie import expm_so3
 from .params import ParameterError
-from .wind import _finite
+from .kinematics import DeltaSchedule, FlappingKinematics
+from .simulate import accelerations
+from .state import BodyState, FlightModel
+from .wind import Wind, _finite, batch_winds
 
 #: Sample times are the substeps at or after n / rate; this much of a substep absorbs round-off.
 _GRID_TOL = 1e-9
@@ -146,6 +149,16 @@ def specific_force_b(R_wb: np.ndarray, x_ddot: np.ndarray, g: float) -> np.ndarr
     return np.einsum("nji,nj->ni", R_wb, a)
 
 
+def true_specific_force(model: FlightModel, kin: FlappingKinematics, t_s: np.ndarray, rows: BodyState,
+                        delta: DeltaSchedule | None, wind: Wind | None) -> np.ndarray:
+    """(n, 3) the specific force R^T (x_ddot - g e3) [m/s^2, body] of the plant at rows (batch n) at times
+    t_s (n,), flown with ``delta`` (batch 1) in ``wind``."""
+    n = rows.batch
+    red, _ = accelerations(model, kin, t_s, rows, None if delta is None else delta.repeat(n),
+                           winds=batch_winds(wind, n))
+    return specific_force_b(rows.R, red.x_ddot, model.params.g)
+
+
 class Sensors:
     """The mutable workspace of both sensors over one flight: their random streams and biases.
 
@@ -207,4 +220,4 @@ class Sensors:
 
 
 __all__ = ["ImuConfig", "ImuSamples", "MocapConfig", "MocapSamples", "SensorConfig", "Sensors", "sample_substeps",
-           "specific_force_b"]
+           "specific_force_b", "true_specific_force"]

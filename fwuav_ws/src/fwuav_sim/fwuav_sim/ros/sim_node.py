@@ -23,9 +23,8 @@ from fwuav_sim.ros import messages as ros_io
 from fwuav_sim.ros import runtime as node_runtime
 from fwuav_sim.geometry import body_dimensions, local_bodies
 from fwuav_sim.ros.runtime import Param
-from fwuav_sim.estimation.onboard import true_specific_force
 from fwuav_sim.model.params import ParameterError
-from fwuav_sim.model.sensors import Sensors
+from fwuav_sim.model.sensors import Sensors, true_specific_force
 from fwuav_sim.scenario import (ScenarioError, load_scenario, load_sensors, load_wind, reference_of, with_variant,
                                 with_wind)
 from fwuav_sim.tracking import reference_rows
