@@ -254,7 +254,7 @@ class Session:
         self.T_s = float(scenario.kinematics.T)
         self.state = scenario.state0
         self.period_index = 0
-        self._flown: dict[int, DeltaSchedule | None] = {}
+        self._flown: tuple[int, DeltaSchedule | None] = (-1, None)  # the last period flown and its Delta
 
     def warm_up(self) -> None:
         """Load the compiled kernel (numba cache) with a throw-away step, so that the first period
@@ -276,7 +276,8 @@ class Session:
 
     def schedule_of_period(self, period: int) -> DeltaSchedule | None:
         """The Delta schedule the last flown period (``period``) flew (None: Delta = 0)."""
-        return self._flown.get(period)
+        flown, delta = self._flown
+        return delta if flown == period else None
 
     def fly_period(self, knots: np.ndarray | None, kinematics: FlappingKinematics | None = None) -> PeriodSamples:
         """Integrate the current period with Delta knots (6, n_s+1) [rad] (None: Delta = 0), on the
@@ -289,7 +290,7 @@ class Session:
             raise ParameterError(f"kinematics: flap at f = {1.0 / float(kinematics.T):.9g} Hz, the simulator's period "
                                  f"is {float(sc.kinematics.T):.9g} s (f = {1.0 / float(sc.kinematics.T):.9g} Hz)")
         delta = self.schedule(knots)
-        self._flown = {self.period_index: delta}
+        self._flown = (self.period_index, delta)
         traj = simulate(sc.model, kin, self.state, 1, S, delta=delta, t0_s=t0, envelope=sc.envelope, diagnostics=True,
                         wind=sc.wind)
         rows = traj.rows_of(0)
